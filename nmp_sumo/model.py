@@ -30,6 +30,7 @@ with ``Z*T' + M`` input channels is the largest single cost.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import torch
@@ -150,6 +151,11 @@ class NMP(nn.Module):
         up = lambda z: F.interpolate(z, size=size, mode="bilinear", align_corners=False)  # noqa: E731
         return self.block5(torch.cat([F.max_pool2d(b1, 2), b2, up(b3), up(b4)], dim=1))
 
+    def cost_volume(self, x: torch.Tensor) -> torch.Tensor:
+        """Only the cost volume ``(B, T, H, W)`` (what the planner needs): no perception header."""
+        clip = self.cfg.cost_clip
+        return self.cost_head(self.backbone(x)).clamp(-clip, clip)
+
     def forward(self, x: torch.Tensor) -> NMPOutput:
         feat = self.backbone(x)
         b, _, h, w = feat.shape
@@ -157,6 +163,28 @@ class NMP(nn.Module):
         clip = self.cfg.cost_clip
         cost = self.cost_head(feat).clamp(-clip, clip)
         return NMPOutput(cls_logits=self.cls_head(feat), reg=reg, cost=cost)
+
+
+def for_inference(model: NMP) -> NMP:
+    """A copy of ``model`` for fast CPU/GPU inference: every BatchNorm folded into the
+    convolution before it (its running statistics, eval mode) and the weights in channels-last
+    memory format (feed it ``x.contiguous(memory_format=torch.channels_last)``).  Outputs equal the
+    original's to float rounding (about 1e-5); its parameters are frozen."""
+    from torch.nn.utils.fusion import fuse_conv_bn_eval
+
+    fast = copy.deepcopy(model).eval()
+    for seq in fast.modules():
+        if not isinstance(seq, nn.Sequential):
+            continue
+        mods = list(seq)
+        for i in range(len(mods) - 1):
+            conv, bn = mods[i], mods[i + 1]
+            if isinstance(conv, (nn.Conv2d, nn.ConvTranspose2d)) and isinstance(bn, nn.BatchNorm2d):
+                seq[i] = fuse_conv_bn_eval(conv, bn, transpose=isinstance(conv, nn.ConvTranspose2d))
+                seq[i + 1] = nn.Identity()  # indices (e.g. ``cls_head[-1]``) stay where they were
+    for p in fast.parameters():
+        p.requires_grad_(False)
+    return fast.to(memory_format=torch.channels_last)
 
 
 def count_macs(model: nn.Module, x: torch.Tensor) -> int:

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+from numba import njit
 from scipy.special import fresnel
 
 from nmp_sumo.config import GridConfig, TimeConfig
@@ -186,15 +187,38 @@ def sample_trajectories(n: int, init_speed: float | np.ndarray, init_curvature: 
 
 def _drivable(kind, k0, scale, mirror, circle_k, v0, accel, t_chk, cfg: SamplerConfig) -> np.ndarray:
     """``(m,)`` bool: curvature and lateral acceleration within the limits on the check grid."""
-    xi, v = arc_length(v0, accel, t_chk)
-    kappa = np.where(kind[:, None] == CIRCLE, circle_k[:, None], 0.0) + np.zeros_like(xi)
-    clo = kind == CLOTHOID
-    kappa[clo] = k0[clo, None] + mirror[clo, None] * np.pi * xi[clo] / scale[clo, None] ** 2
-    lat = v * v * np.abs(kappa)
-    lat_limit = np.maximum(cfg.max_lateral_accel, v0 * v0 * np.abs(k0) + 1e-9)[:, None]
-    k_limit = max(cfg.max_curvature, 0.0) + np.zeros_like(k0)
-    k_limit = np.maximum(k_limit, np.abs(k0) + 1e-9)[:, None]
-    return ((np.abs(kappa) <= k_limit) & (lat <= lat_limit)).all(axis=1)
+    f = lambda a: np.ascontiguousarray(a, np.float64)  # noqa: E731
+    return _drivable_kernel(np.ascontiguousarray(kind, np.int8), f(k0), f(scale), f(mirror),
+                            f(circle_k), f(v0), f(accel), f(t_chk), float(cfg.max_curvature),
+                            float(cfg.max_lateral_accel))
+
+
+@njit(cache=True)
+def _drivable_kernel(kind, k0, scale, mirror, circle_k, v0, accel, t_chk, max_k, max_lat):
+    # One candidate at a time, leaving at its first violation; the same arithmetic as
+    # :func:`arc_length` (a stop clamps the distance and speed), so the verdicts are those of the
+    # vectorised check it replaced.
+    m = kind.shape[0]
+    out = np.ones(m, np.bool_)
+    for i in range(m):
+        a = accel[i]
+        t_stop = v0[i] / -a if a < 0 else np.inf
+        lat_limit = max(max_lat, v0[i] * v0[i] * abs(k0[i]) + 1e-9)
+        k_limit = max(max(max_k, 0.0), abs(k0[i]) + 1e-9)
+        for j in range(t_chk.shape[0]):
+            te = min(t_chk[j], t_stop)
+            xi = v0[i] * te + 0.5 * a * te * te
+            v = max(v0[i] + a * te, 0.0)
+            if kind[i] == CLOTHOID:
+                kap = k0[i] + mirror[i] * np.pi * xi / scale[i] ** 2
+            elif kind[i] == CIRCLE:
+                kap = circle_k[i]
+            else:
+                kap = 0.0
+            if abs(kap) > k_limit or v * v * abs(kap) > lat_limit:
+                out[i] = False
+                break
+    return out
 
 
 # --- scoring and planning ---------------------------------------------------------------------
@@ -255,8 +279,36 @@ def plan(cost: torch.Tensor, init_speed: float, init_curvature: float, grid: Gri
         raise ValueError(f"cost: expected (T={time.num_plan_steps}, H, W), got {tuple(cost.shape)}")
     cands = sample_trajectories(num_samples, max(0.0, float(init_speed)), float(init_curvature),
                                 time, np.random.default_rng(seed), cfg)
-    with torch.no_grad():
-        s = score(cost, torch.from_numpy(cands.xy.astype(np.float32)), grid)
-    i = int(torch.argmin(s))
+    c = cost.detach().to("cpu", torch.float32).contiguous().numpy()
+    s = _score_kernel(c, np.ascontiguousarray(cands.xy, np.float32), float(grid.x_max),
+                      float(grid.y_max), float(grid.voxel))
+    i = int(np.argmin(s))
     return Plan(xy=cands.xy[i], heading=cands.heading[i], speed=cands.speed[i], index=i,
                 cost=float(s[i]), candidates=cands)
+
+
+@njit(cache=True)
+def _score_kernel(cost, xy, x_max, y_max, voxel):
+    # :func:`score` without autograd, for the planner's argmin: the same bilinear rule (pixel
+    # centres at integers, clamped at the border) in float32, one candidate at a time.
+    t_n, h, w = cost.shape
+    n = xy.shape[0]
+    out = np.zeros(n, np.float32)
+    r_hi = np.float32(h - 2 if h > 1 else 0)
+    c_hi = np.float32(w - 2 if w > 1 else 0)
+    for i in range(n):
+        acc = np.float32(0.0)
+        for t in range(t_n):
+            r = min(max((np.float32(x_max) - xy[i, t, 0]) / np.float32(voxel) - np.float32(0.5),
+                        np.float32(0.0)), np.float32(h - 1))
+            c = min(max((np.float32(y_max) - xy[i, t, 1]) / np.float32(voxel) - np.float32(0.5),
+                        np.float32(0.0)), np.float32(w - 1))
+            r0 = min(np.floor(r), r_hi)
+            c0 = min(np.floor(c), c_hi)
+            fr, fc = r - r0, c - c0
+            r0i, c0i = int(r0), int(c0)
+            r1i, c1i = min(r0i + 1, h - 1), min(c0i + 1, w - 1)
+            acc += ((1 - fr) * (1 - fc) * cost[t, r0i, c0i] + (1 - fr) * fc * cost[t, r0i, c1i]
+                    + fr * (1 - fc) * cost[t, r1i, c0i] + fr * fc * cost[t, r1i, c1i])
+        out[i] = acc
+    return out

@@ -48,3 +48,27 @@ def test_grid_not_multiple_of_8_is_an_error():
     model = NMP(p, 4)
     with pytest.raises(ValueError, match="multiples of 8"):
         model(torch.zeros(1, 4, 20, 16))
+
+
+def test_the_inference_copy_gives_the_models_cost_volume():
+    """BN folded into the convolutions + channels-last: the same cost volume as the model in eval
+    mode, with BN statistics that are not the identity (a few training-mode passes first)."""
+    from nmp_sumo.model import for_inference
+
+    p = get_preset("tiny")
+    torch.manual_seed(0)
+    model = NMP(p, 23)
+    model.train()
+    with torch.no_grad():
+        for _ in range(3):
+            model(torch.rand(2, 23, p.grid.H, p.grid.W) * 3 + 1)
+    model.eval()
+    fast = for_inference(model)
+    assert not any(isinstance(m, torch.nn.BatchNorm2d) for m in fast.modules())
+    x = torch.rand(1, 23, p.grid.H, p.grid.W)
+    with torch.no_grad():
+        ref = model(x).cost
+        got = fast.cost_volume(x.contiguous(memory_format=torch.channels_last))
+    assert ref.abs().max() > 1e-3  # not a degenerate all-zero output
+    torch.testing.assert_close(got, ref, rtol=1e-4, atol=1e-4)
+    assert model.training is False and all(q.requires_grad for q in model.parameters())

@@ -117,3 +117,21 @@ def test_planner_picks_the_planted_low_cost_corridor():
     pl = plan(cost, 8.0, 1 / 40.0, g, p.time, num_samples=10_000, seed=0)
     assert np.abs(pl.xy - target).max() < 1.0
     assert pl.cost == pytest.approx(float(score(cost, torch.from_numpy(pl.candidates.xy).float(), g).min()))
+
+
+@pytest.mark.parametrize("preset", ["cpu", "tiny"])
+def test_the_planners_compiled_scorer_is_the_differentiable_score(preset):
+    """plan() ranks candidates with a compiled kernel; it must agree with score() everywhere,
+    waypoints off the grid (clamped to the border) included."""
+    from nmp_sumo.sampler import _score_kernel
+
+    p = get_preset(preset)
+    g = p.grid
+    cost = torch.randn(p.time.num_plan_steps, g.H, g.W, generator=torch.Generator().manual_seed(0)) * 50
+    xy = sample_trajectories(3000, 9.0, 0.02, p.time, np.random.default_rng(5)).xy.astype(np.float32)
+    xy[:100] *= 25.0  # far outside the grid, on every side
+    xy[100:200, :, 1] -= 40.0
+    fast = _score_kernel(cost.numpy(), xy, g.x_max, g.y_max, g.voxel)
+    ref = score(cost, torch.from_numpy(xy), g).numpy()
+    np.testing.assert_allclose(fast, ref, rtol=1e-5, atol=1e-3)
+    assert int(np.argmin(fast)) == int(np.argmin(ref))

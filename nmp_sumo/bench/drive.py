@@ -4,8 +4,10 @@ Real-time factor = simulated seconds / wall seconds of a whole closed-loop episo
 step + state read-out + the planner at 10 Hz + tracking), measured on ``--scenario`` (default
 ``traffic_light``, seed 1) after the ego's insertion (the traffic warm-up is not timed).  The
 planners timed: ``acc``, ``pdm``, the SUMO driver ``sumo`` (no planner: the simulation's own
-cost) and ``nmp`` at the cpu preset with random weights (the timing does not depend on them; the
-LiDAR sweep and map raster of every step are part of its cost).  JSON field ``realtime_factor``: ``{planner: factor}``.
+cost) and ``nmp`` exactly as ``nmp-sumo drive --planner nmp`` runs it: the shipped cpu-preset
+checkpoint (random cpu-preset weights if the package has none: the timing does not depend on them),
+10,000 candidates per plan, one thread; the LiDAR sweep and map raster of every step are part of
+its cost.  JSON field ``realtime_factor``: ``{planner: factor}``.
 """
 
 from __future__ import annotations
@@ -22,10 +24,20 @@ from nmp_sumo.scenarios import spec_for_scenario
 PLANNERS = ("sumo", "acc", "pdm", "nmp")
 
 
+def _shipped_available() -> bool:
+    from nmp_sumo.shipped import shipped_checkpoint
+
+    try:
+        shipped_checkpoint()
+    except Exception:  # noqa: BLE001 - a missing or mismatched file: time random weights instead
+        return False
+    return True
+
+
 def _time_one(name: str, scenario: str, seed: int, steps: int, replan_hz: float) -> dict:
     spec = spec_for_scenario(scenario, seed)
     vm = load_vector_map(spec.inputs.net)
-    if name == "nmp":  # random cpu-preset weights: the timing does not depend on them
+    if name == "nmp" and not _shipped_available():  # random cpu-preset weights: same timing
         import torch
 
         from nmp_sumo.config import get_preset
@@ -36,10 +48,11 @@ def _time_one(name: str, scenario: str, seed: int, steps: int, replan_hz: float)
 
         preset = get_preset("cpu")
         torch.manual_seed(0)
+        torch.set_num_threads(1)
         channels = InputRenderer(preset, vm).channels
-        loaded = LoadedPlanner("nmp", NMPPlanner(NMP(preset, channels), preset, TrainConfig(preset="cpu"),
-                                                 num_samples=1000), preset)
-    else:
+        loaded = LoadedPlanner("nmp", NMPPlanner(NMP(preset, channels), preset, TrainConfig(preset="cpu")),
+                               preset)
+    else:  # what ``nmp-sumo drive --planner NAME`` runs (nmp: the shipped checkpoint)
         loaded = make_planner(name, None, vm)
     marks: list[float] = []
 
