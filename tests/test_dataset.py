@@ -199,3 +199,26 @@ def _children(pid: int) -> list[int]:
             if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
                 out.append(int(d.name))
     return out
+
+
+def test_a_shard_that_fails_while_streaming_leaves_no_file(tmp_path):
+    """The shard is streamed sample by sample; an error half-way (a full disk, a crash of the
+    renderer) leaves neither the shard nor its temp file, and a finished one reads back."""
+    from nmp_sumo.dataset.store import Shard, ShardWriter
+
+    occ = (np.arange(3 * 8 * 8).reshape(3, 8, 8) % 3 == 0).astype(np.uint8)
+    mp = np.full((2, 8, 8), 255, np.uint8)
+    path = tmp_path / "episodes" / "000000.shard.zip"
+    with pytest.raises(OSError):
+        with ShardWriter(path) as w:
+            w.add(occ, mp)
+            raise OSError(28, "No space left on device")
+    assert list((tmp_path / "episodes").iterdir()) == []
+    with ShardWriter(path) as w:
+        w.add(occ, mp)
+        w.add(1 - occ, mp)
+        w.finish({"step": np.array([3, 4], np.int32)})
+    assert [p.name for p in (tmp_path / "episodes").iterdir()] == [path.name]
+    sh = Shard(path, occ.shape)
+    assert len(sh) == 2 and (sh.lidar(1) == 1 - occ).all() and (sh.map(0) == mp).all()
+    sh.close()

@@ -10,8 +10,9 @@ count at t = 0.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 
@@ -29,7 +30,7 @@ class DatasetConfig:
     """How demonstrations are turned into samples."""
 
     duration: float = 120.0  # [s] logged after the scenario's ego departs
-    stride: int = 5  # [steps] between sample frames of one ego (5 x 0.1 s = 0.5 s)
+    stride: int = 1  # [steps] between sample frames of one ego: every 10 Hz frame, as the paper
     egos: int = 10  # vehicles per episode serving as egos (the scenario's ego first)
     ego_classes: tuple[str, ...] = ("passenger",)  # SUMO vehicle classes that may serve as egos
     box_margin: float = 2.0  # [m] labels: boxes whose centre is within the grid + this margin
@@ -60,16 +61,23 @@ def resolve_source(source: str, seed: int, routes: str | None = None) -> Episode
     raise ValueError(f"source: expected scenario:NAME, net:PATH or sumocfg:PATH, got {source!r}")
 
 
+class SampleSink(Protocol):
+    """Where :func:`make_samples` puts each sample's tensors as it renders them (a
+    :class:`nmp_sumo.dataset.store.ShardWriter`, or :class:`InMemorySink`)."""
+
+    def add(self, occupancy: np.ndarray, map_raster: np.ndarray) -> None: ...
+
+
 @dataclass
-class EpisodeSamples:
-    """The samples of one episode, ready for :func:`nmp_sumo.dataset.store.write_shard`."""
+class InMemorySink:
+    """Keeps every sample's tensors (tests, small episodes)."""
 
-    labels: dict[str, np.ndarray]
-    lidar: list[np.ndarray]  # (Z*T', H, W) uint8 each
-    maps: list[np.ndarray]  # (M, H, W) uint8 each
+    lidar: list[np.ndarray] = field(default_factory=list)  # (Z*T', H, W) uint8 each
+    maps: list[np.ndarray] = field(default_factory=list)  # (M, H, W) uint8 each
 
-    def __len__(self) -> int:
-        return len(self.lidar)
+    def add(self, occupancy: np.ndarray, map_raster: np.ndarray) -> None:
+        self.lidar.append(np.array(occupancy, np.uint8))
+        self.maps.append(np.array(map_raster, np.uint8))
 
 
 def _frames(log: EpisodeLog) -> tuple[list[WorldState], list[dict[str, int]]]:
@@ -100,8 +108,9 @@ def _route_ahead(route: list[str], lane: str, last: int) -> tuple[list[str], int
 
 
 def make_samples(log: EpisodeLog, renderer: InputRenderer, preset: Preset, cfg: DatasetConfig,
-                 seed: int) -> EpisodeSamples:
-    """Every sample of one logged episode (deterministic for a seed)."""
+                 seed: int, sink: SampleSink) -> dict[str, np.ndarray]:
+    """Every sample of one logged episode (deterministic for a seed): the tensors go to ``sink``
+    one sample at a time, in order; the labels (one array per field) are returned."""
     tc, g = preset.time, preset.grid
     sweep_k = max(1, int(round(tc.sweep_dt / tc.sim_dt)))
     plan_k = int(round(tc.plan_dt / tc.sim_dt))
@@ -139,7 +148,6 @@ def make_samples(log: EpisodeLog, renderer: InputRenderer, preset: Preset, cfg: 
 
     lab: dict[str, list] = {k: [] for k in ("boxes", "valid", "points", "demo", "ego_past", "init",
                                               "ego_size", "pose", "step", "ego_id")}
-    lidar, maps = [], []
     nz = g.Z * Tp
     for vid, sframes in chosen:
         wanted = set(sframes)
@@ -154,8 +162,7 @@ def make_samples(log: EpisodeLog, renderer: InputRenderer, preset: Preset, cfg: 
             if f not in wanted:
                 continue
             x = renderer.inputs(ws, i, ahead)
-            lidar.append(x[:nz])
-            maps.append(x[nz:])
+            sink.add(x[:nz], x[nz:])
             a = ws.actors
             pose = np.array([a.x[i], a.y[i], a.heading[i]])
             # labels: every other vehicle near the grid at t = 0, tracked over the T output times
@@ -198,7 +205,7 @@ def make_samples(log: EpisodeLog, renderer: InputRenderer, preset: Preset, cfg: 
             lab["pose"].append(pose)
             lab["step"].append(ws.step)
             lab["ego_id"].append(vid)
-    s = len(lidar)
+    s = len(lab["step"])
     kmax = max([len(b) for b in lab["boxes"]], default=0)
     boxes = np.zeros((s, kmax, T, 5), np.float32)
     valid = np.zeros((s, kmax, T), bool)
@@ -217,23 +224,30 @@ def make_samples(log: EpisodeLog, renderer: InputRenderer, preset: Preset, cfg: 
         "step": np.array(lab["step"], np.int32),
         "ego_id": np.array(lab["ego_id"], dtype=str) if s else np.zeros(0, dtype="<U1"),
     }
-    return EpisodeSamples(labels, lidar, maps)
+    return labels
 
 
 def run_and_sample(source: str, seed: int, preset: Preset, cfg: DatasetConfig, log_path: Path,
-                   routes: str | None = None) -> tuple[str, str, EpisodeSamples | None, Path | None]:
-    """Run the episode (human driver), write its log, make its samples.
+                   shard_path: Path, routes: str | None = None) -> tuple[str, str, int, Path | None]:
+    """Run the episode (human driver), write its log, stream its samples into the shard at
+    ``shard_path`` (published atomically when complete).
 
-    Returns (status, reason, samples, net path); a SUMO failure is ('error', reason, None, None).
+    Returns (status, reason, number of samples, net path); a SUMO failure is
+    ('error', reason, 0, None).
     """
+    from nmp_sumo.dataset.store import ShardWriter
+
     spec = replace(resolve_source(source, seed, routes), duration=cfg.duration)
     res = run_episode(spec, seed, log_path, ego_mode="human")
     if res.status != "ok":
-        return "error", res.reason, None, None
+        return "error", res.reason, 0, None
     log = read_log(log_path)
     net = spec.inputs.net
     if net is None:  # a sumocfg: its net file
         from nmp_sumo.nets import sumocfg_inputs
         net = sumocfg_inputs(spec.inputs.sumocfg)[0]
     renderer = InputRenderer(preset, net, seed=seed)
-    return "ok", "", make_samples(log, renderer, preset, cfg, seed), Path(net)
+    with ShardWriter(shard_path) as writer:
+        labels = make_samples(log, renderer, preset, cfg, seed, writer)
+        writer.finish(labels)
+    return "ok", "", writer.count, Path(net)

@@ -30,7 +30,7 @@ import numpy as np
 from nmp_sumo.config import get_preset
 from nmp_sumo.dataset.build import DatasetConfig, resolve_source, run_and_sample
 from nmp_sumo.dataset.store import (FORMAT_VERSION, episode_name, file_record, read_manifest, sha256_file,
-                                    write_manifest, write_shard)
+                                    write_manifest)
 from nmp_sumo.errors import ArgumentParser, UserError
 from nmp_sumo.lidar.sensor import LidarConfig
 from nmp_sumo.log import atomic_write_bytes
@@ -85,12 +85,12 @@ def run_job(job: Job) -> dict:
     cfg = DatasetConfig(**{**job.cfg, "ego_classes": tuple(job.cfg["ego_classes"])})
     rec = {"source": job.source, "seed": job.seed, "status": "error", "reason": "", "samples": 0}
     try:
-        status, reason, samples, net = run_and_sample(job.source, job.seed, preset, cfg, log_path, job.routes)
+        status, reason, count, net = run_and_sample(job.source, job.seed, preset, cfg, log_path, shard_path,
+                                                    job.routes)
         if status != "ok":
             rec["reason"] = reason
             return rec
-        write_shard(shard_path, samples.labels, samples.lidar, samples.maps)
-        rec.update(status="ok", samples=len(samples), net=_portable(net),
+        rec.update(status="ok", samples=count, net=_portable(net),
                    files={"log": file_record(log_path, out), "shard": file_record(shard_path, out)})
     except UserError as e:
         rec["reason"] = str(e)

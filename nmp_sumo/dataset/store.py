@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import tempfile
 import zipfile
 from pathlib import Path
 
@@ -52,24 +54,72 @@ def _npy_bytes(a: np.ndarray) -> bytes:
     return buf.getvalue()
 
 
+class ShardWriter:
+    """Streams one shard to a temp file: :meth:`add` each sample's tensors as they are rendered
+    (so an episode's tensors are never all in memory), :meth:`finish` writes the labels and renames
+    the file into place.  Leaving the ``with`` block on an exception, or :meth:`abort`, removes the
+    temp file: a crash or a full disk never leaves a partial shard.  Same inputs, same bytes."""
+
+    def __init__(self, path: Path, compresslevel: int = 6) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd, self._tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".tmp", dir=self.path.parent)
+        os.close(fd)
+        self._level = int(compresslevel)
+        self._zip: zipfile.ZipFile | None = zipfile.ZipFile(self._tmp, "w", compression=zipfile.ZIP_DEFLATED,
+                                                             compresslevel=self._level)
+        self.count = 0
+
+    def _put(self, name: str, arr: np.ndarray) -> None:
+        info = zipfile.ZipInfo(name, date_time=_DATE)
+        info.compress_type = zipfile.ZIP_DEFLATED
+        info.external_attr = 0o644 << 16
+        self._zip.writestr(info, _npy_bytes(arr), compresslevel=self._level)
+
+    def add(self, occupancy: np.ndarray, map_raster: np.ndarray) -> None:
+        """Sample ``count``: occupancy ``(Z*T', H, W)`` (0/1) and map raster ``(M, H, W)`` uint8."""
+        if self._zip is None:
+            raise ValueError(f"{self.path}: shard already finished")
+        self._put(f"lidar/{self.count}.npy", np.packbits(np.asarray(occupancy).astype(bool).reshape(-1)))
+        self._put(f"map/{self.count}.npy", np.asarray(map_raster, np.uint8))
+        self.count += 1
+
+    def finish(self, labels: dict[str, np.ndarray]) -> None:
+        """Write the labels (one array per field over the ``count`` samples) and publish the file."""
+        for k in sorted(labels):
+            self._put(f"labels/{k}.npy", labels[k])
+        self._zip.close()
+        self._zip = None
+        os.chmod(self._tmp, 0o644)
+        os.replace(self._tmp, self.path)
+
+    def abort(self) -> None:
+        if self._zip is not None:
+            try:
+                self._zip.close()
+            except Exception:  # noqa: BLE001 - e.g. the disk is full: the file goes anyway
+                pass
+            self._zip = None
+        try:
+            os.unlink(self._tmp)
+        except FileNotFoundError:
+            pass
+
+    def __enter__(self) -> "ShardWriter":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is not None or self._zip is not None:
+            self.abort()  # an exception, or never finished: nothing is published
+
+
 def write_shard(path: Path, labels: dict[str, np.ndarray], lidar: list[np.ndarray],
                 maps: list[np.ndarray]) -> None:
-    """Write a shard atomically with deterministic bytes."""
-
-    def write(tmp: str) -> None:
-        with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED, compresslevel=6) as z:
-            def put(name: str, arr: np.ndarray) -> None:
-                info = zipfile.ZipInfo(name, date_time=_DATE)
-                info.compress_type = zipfile.ZIP_DEFLATED
-                info.external_attr = 0o644 << 16
-                z.writestr(info, _npy_bytes(arr), compresslevel=6)
-            for k in sorted(labels):
-                put(f"labels/{k}.npy", labels[k])
-            for s, (occ, mp) in enumerate(zip(lidar, maps)):
-                put(f"lidar/{s}.npy", np.packbits(occ.astype(bool).reshape(-1)))
-                put(f"map/{s}.npy", mp)
-
-    atomic_write_bytes(path, write)
+    """Write a whole shard at once (atomically, deterministic bytes)."""
+    with ShardWriter(path) as w:
+        for occ, mp in zip(lidar, maps):
+            w.add(occ, mp)
+        w.finish(labels)
 
 
 class Shard:
