@@ -92,6 +92,16 @@ class Batch:
                      None if self.ego_past is None else mv(self.ego_past), self.keys)
 
 
+def _stack_inputs(arrays: list[np.ndarray]) -> torch.Tensor:
+    """``(B, C, H, W)`` float32 from per-sample arrays, stacked in their own dtype (uint8 from a
+    dataset: a quarter of the bytes) and converted once, by torch."""
+    first = np.asarray(arrays[0])
+    out = np.empty((len(arrays),) + first.shape, first.dtype)
+    for i, a in enumerate(arrays):
+        out[i] = a
+    return torch.from_numpy(out).to(torch.float32)
+
+
 def collate(items: list[tuple[int, Sample]] | list[Sample]) -> Batch:
     """Stack samples (or ``(index, sample)`` pairs) into a :class:`Batch`, padding boxes."""
     pairs = [it if isinstance(it, tuple) else (-1, it) for it in items]
@@ -109,7 +119,7 @@ def collate(items: list[tuple[int, Sample]] | list[Sample]) -> Batch:
         points[i, :n] = s.gt_points
     f32 = lambda v: torch.tensor(np.asarray(v, np.float32))  # noqa: E731
     return Batch(
-        inputs=torch.from_numpy(np.stack([np.asarray(s.inputs, np.float32) for s in samples])),
+        inputs=_stack_inputs([s.inputs for s in samples]),
         gt_boxes=torch.from_numpy(boxes), gt_valid=torch.from_numpy(valid),
         gt_points=torch.from_numpy(points),
         demo=torch.from_numpy(np.stack([np.asarray(s.demo, np.float32) for s in samples])),

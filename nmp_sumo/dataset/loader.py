@@ -144,7 +144,7 @@ class NMPDataset:
         key = (episode, step, str(L["ego_id"][s]))
         ctx = RuleContext(self._records[episode]["net"], pose, size, self.signals(episode, step))
         return Sample(
-            inputs=np.concatenate([sh.lidar(s), sh.map(s)]),
+            inputs=sh.inputs(s),
             gt_boxes=L["boxes"][s, :k], gt_valid=L["valid"][s, :k], gt_points=L["points"][s, :k],
             demo=L["demo"][s], init_speed=float(L["init"][s, 0]), init_accel=float(L["init"][s, 1]),
             init_curvature=float(L["init"][s, 2]), ego_size=size, violation_context=ctx,

@@ -148,6 +148,16 @@ class Shard:
     def map(self, s: int) -> np.ndarray:
         return self._read(f"map/{s}.npy")
 
+    def inputs(self, s: int) -> np.ndarray:
+        """Sample ``s``'s model input ``(Z*T' + M, H, W)`` uint8: occupancy, then map."""
+        c, h, w = self.lidar_shape
+        mp = self.map(s)
+        out = np.empty((c + mp.shape[0], h, w), np.uint8)
+        bits = self._read(f"lidar/{s}.npy")
+        out[:c] = np.unpackbits(bits, count=c * h * w).reshape(c, h, w)
+        out[c:] = mp
+        return out
+
     def close(self) -> None:
         self._zip.close()
 
