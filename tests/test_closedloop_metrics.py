@@ -161,6 +161,28 @@ def test_red_light_violation_is_the_bumper_crossing_the_stop_line_on_red(cross):
         assert red_light_violations(states, q) == expected, state
 
 
+def test_red_light_is_judged_on_the_link_the_ego_takes(cross):
+    """A red straight beside a green left arrow on the same lane: crossing the line and going
+    straight is a violation, turning left on the arrow is not (the old rule, every link of the
+    lane red, saw neither)."""
+    vm, q = cross
+    wc = vm.lane_lookup["WC_0"]
+    to_edge = lambda c: str(vm.lane_edge[vm.link_to[c]])  # noqa: E731
+    straight = [c for c in vm.links_from[wc] if to_edge(c) == "CE"][0]
+    left = [c for c in vm.links_from[wc] if to_edge(c) == "CN"][0]
+    sig = tuple(SignalLink(str(vm.link_tls[c]), int(vm.link_tls_index[c]), str(vm.lane_ids[vm.link_from[c]]),
+                           str(vm.lane_ids[vm.link_to[c]]), str(vm.lane_ids[vm.link_via[c]]),
+                           "G" if c == left else "r") for c in range(len(vm.link_from)) if vm.link_tls[c])
+    k = int(np.flatnonzero(vm.stop_lane == wc)[0])
+    x_stop = float(vm.stop_pts[k, :, 0].mean())
+    y = float(vm.stop_pts[k, :, 1].mean())
+    for link, expected in ((straight, 1), (left, 0)):
+        via = str(vm.lane_ids[vm.link_via[link]])
+        states = [_state(i + 1, (x_stop - 8.0 + i, y, 0.0, 10.0), signals=sig,
+                         lane="WC_0" if i < 9 else via, route=("WC", to_edge(link))) for i in range(12)]
+        assert red_light_violations(states, q) == expected, to_edge(link)
+
+
 def test_failure_to_yield_on_a_permissive_left_with_oncoming_traffic(cross):
     vm, q = cross
     wc = vm.lane_lookup["WC_0"]

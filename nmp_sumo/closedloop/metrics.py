@@ -9,7 +9,7 @@ back from an episode log (:func:`trace_from_log`).
 | ``progress_vs_sumo`` | distance driven (capped at the route length) / the SUMO driver's on the same scenario and seed; NaN without a reference | nuPlan ``ego_progress_along_expert_route`` (the SUMO driver is the expert) |
 | ``collisions`` | collision onsets with the ego (oriented-box overlap, checked by the session every step) | — |
 | ``collisions_at_fault`` | collisions classified at fault by the nuPlan rule (below) | nuPlan ``no_ego_at_fault_collisions`` |
-| ``red_light_violations`` | steps at which the ego's front-bumper point crosses, in the lane's direction, the stop line of a lane whose every link is red (``r``/``u``): :meth:`MapQueries.crosses_red_stop_line` on the bumper path | CARLA ``RunningRedLightTest`` (crossing the stop line on red) |
+| ``red_light_violations`` | steps at which the ego's front-bumper point crosses, in the lane's direction, a stop line whose signal is red (``r``/``u``) for the link the ego then takes (its next internal lane); when that link cannot be resolved (the ego is off its lanes, or the episode ends first), for every link of that lane | CARLA ``RunningRedLightTest`` (crossing the stop line on red) |
 | ``failures_to_yield`` | junction entries (the ego's lane turns from a normal lane into an internal lane) through a link that must yield — unsignalised ``m``/``s``/``w``/``=``, or a permissive green ``g`` — while a vehicle with priority would reach the ego's conflict area within ``yield_ttc`` = 3 s (rule below) | — (rule stated here) |
 | ``off_road`` | onsets of the ego box (centre and 4 corners) leaving the drivable area (:meth:`MapQueries.on_drivable`); ``off_road_fraction`` of the driven distance | nuPlan ``drivable_area_compliance``; CARLA "outside route lanes" |
 | ``solid_yellow_violations`` | onsets of the ego box touching a solid-yellow (opposite-direction) line | the paper's lane-violation term, §3.3 |
@@ -43,7 +43,7 @@ import numpy as np
 
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
 from nmp_sumo.hdmap.polyline import point_polyline_distance, segments_intersect
-from nmp_sumo.hdmap.queries import MapQueries
+from nmp_sumo.hdmap.queries import RED_STATES, MapQueries
 from nmp_sumo.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
 from nmp_sumo.planning.route import junction_of, via_chain
 from nmp_sumo.state import Collision, WorldState
@@ -177,21 +177,39 @@ def _smooth(x: np.ndarray, n: int = 5) -> np.ndarray:
     return np.convolve(np.pad(x, (n // 2, n - 1 - n // 2), mode="edge"), k, mode="valid")
 
 
-def red_light_violations(states, queries: MapQueries) -> int:
+def red_light_violations(states, queries: MapQueries, look_ahead: int = 100) -> int:
     """Stop-line crossings on red by the ego's front-bumper point (see the module doc)."""
     if len(states) < 2:
         return 0
+    vm = queries.vm
     b = _ego_boxes(states)
     fb = b[:, :2] + 0.5 * b[:, 2:3] * np.stack([np.cos(b[:, 4]), np.sin(b[:, 4])], axis=1)
-    st_pts = queries.vm.stop_pts
+    st_pts = vm.stop_pts
     if len(st_pts) == 0:
         return 0
     p0, p1 = fb[:-1], fb[1:]
-    near = segments_intersect(p0[:, None], p1[:, None], st_pts[None, :, 0], st_pts[None, :, 1]).any(axis=1)
+    cross = segments_intersect(p0[:, None], p1[:, None], st_pts[None, :, 0], st_pts[None, :, 1])
+    end = vm.lane_off[vm.stop_lane + 1]
+    fwd = vm.lane_pts[end - 1] - vm.lane_pts[end - 2]  # (S, 2) each stop line's direction of travel
+    cross &= ((p1 - p0) @ fwd.T) > 0
+    lanes = [s.ego.lane for s in states]
     n = 0
-    for k in np.flatnonzero(near) + 1:
-        if queries.crosses_red_stop_line(fb[k - 1:k + 1], states[k].signals)[1]:
-            n += 1
+    for k in np.flatnonzero(cross.any(axis=1)) + 1:
+        sig = {(s.tls_id, s.link_index): s.state for s in states[k].signals}
+        via = next((ln for ln in lanes[k - 1:k + look_ahead] if ln.startswith(":")), "")
+        red_all = None
+        for si in np.flatnonzero(cross[k - 1]):
+            c = _link_of(vm, str(vm.lane_ids[vm.stop_lane[si]]), via) if via else -1
+            tls = str(vm.link_tls[c]) if c >= 0 else ""
+            if tls:  # the link the ego then took: its own signal (a red straight beside a green arrow)
+                red = sig.get((tls, int(vm.link_tls_index[c])), "") in RED_STATES
+            else:  # not resolved (off its lanes, the episode ended): every link of the lane red
+                if red_all is None:
+                    red_all = set(queries.red_stop_lines(states[k].signals).tolist())
+                red = int(si) in red_all
+            if red:
+                n += 1
+                break
     return n
 
 
