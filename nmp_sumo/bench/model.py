@@ -21,7 +21,7 @@ import numpy as np
 import torch
 
 from nmp_sumo.config import get_preset
-from nmp_sumo.model import NMP, count_macs
+from nmp_sumo.model import NMP, count_macs, for_inference
 from nmp_sumo.sample import SyntheticDataset
 from nmp_sumo.sampler import plan, sample_trajectories, score
 from nmp_sumo.train import PrepareBatch, TrainConfig, _step_losses, apply_overrides
@@ -89,12 +89,12 @@ def planner_times(m: int) -> tuple[float, float, float]:
     p = get_preset("cpu")
     c = p.grid.Z * p.time.num_sweeps + m
     torch.manual_seed(0)
-    model = NMP(p, c).eval().to(memory_format=torch.channels_last)
+    model = for_inference(NMP(p, c).eval())  # what NMPPlanner runs: BN folded, channels-last
     x = torch.rand(1, c, p.grid.H, p.grid.W).contiguous(memory_format=torch.channels_last)
 
     def end_to_end() -> None:
         with torch.no_grad():
-            cost = model(x).cost[0].contiguous()
+            cost = model.cost_volume(x)[0].contiguous()
         plan(cost, 8.0, 0.01, p.grid, p.time, num_samples=10_000, seed=0)
 
     t_plan = _best_of(end_to_end, 5)
@@ -133,7 +133,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:8s} {r['gflop']:8.3f} {r['forward_ms']:9.1f} {r['gflops']:8.1f} "
               f"{r['efficiency']:6.1%}  {r['format']}")
     print(f"train (cpu preset, batch 4): {tsps:.2f} samples/s")
-    print(f"planner (cpu preset: forward + 10k candidates + scoring + argmin): {plan_ms:.1f} ms")
+    print(f"planner (cpu preset: cost volume of the BN-folded model + 10k candidates + scoring + argmin): "
+          f"{plan_ms:.1f} ms")
     print(f"scoring 10k candidates: {score_ms:.2f} ms; sampling 10k: {sample_ms:.1f} ms")
     if args.json:
         print(json.dumps({
