@@ -391,13 +391,15 @@ def _baseline_losses(model, kind: str, x: torch.Tensor, batch: Batch) -> Losses:
 
 
 def _val_batches(ds: SampleDataset, cfg: TrainConfig):
-    """The validation batches: the first ``val_batches`` runs of ``batch_size`` indices."""
+    """The validation batches: ``val_batches x batch_size`` indices spread evenly over the whole
+    split (its first samples would all come from one episode), in runs of ``batch_size``."""
     b = max(1, cfg.batch_size)
-    for k in range(cfg.val_batches):
-        idx = [i for i in range(k * b, (k + 1) * b) if i < len(ds)]
-        if not idx:
-            return
-        yield idx
+    n = min(len(ds), cfg.val_batches * b)
+    if n == 0:
+        return
+    idx = np.unique(np.round(np.linspace(0, len(ds) - 1, n)).astype(np.int64)).tolist()
+    for k in range(0, len(idx), b):
+        yield idx[k:k + b]
 
 
 def _validate_baseline(model, ds: SampleDataset, preset: Preset, cfg: TrainConfig, device,
@@ -429,7 +431,7 @@ def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: Tra
     prep_fn = PrepareBatch(preset, cfg, violation_fn)
     model.eval()
     sums: dict[str, float] = {}
-    count = 0
+    count = hits = positives = 0
     with torch.no_grad():
         for idx in _val_batches(ds, cfg):
             prep = prep_fn([(-1, i, ds[i]) for i in idx])
@@ -441,7 +443,8 @@ def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: Tra
             label = prep.targets[0].to(device)
             p = torch.sigmoid(out.cls_logits.permute(0, 2, 3, 1).reshape(len(batch), -1))
             pos = label == 1
-            recall = float((p[pos] > 0.5).float().mean()) if pos.any() else float("nan")
+            hits += int((p[pos] > 0.5).sum())
+            positives += int(pos.sum())
             l2 = []
             for j in range(len(batch)):
                 pl = plan(out.cost[j].float().cpu(), float(batch.init_speed[j]),
@@ -450,12 +453,15 @@ def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: Tra
                 l2.append(float(np.linalg.norm(pl.xy[-1] - batch.demo[j, -1].cpu().numpy())))
             vals = {"total": float(ls.total), "perception": float(ls.perception),
                     "cls": float(ls.cls), "reg": float(ls.reg), "planning": float(ls.planning),
-                    "plan_l2_end": float(np.mean(l2)), "cls_recall": recall}
+                    "plan_l2_end": float(np.mean(l2))}
             for key, v in vals.items():
                 sums[key] = sums.get(key, 0.0) + v
             count += 1
     model.train()
-    return {key: v / max(1, count) for key, v in sums.items()}
+    res = {key: v / max(1, count) for key, v in sums.items()}
+    # over every positive anchor of the validation samples (NaN only when there is none)
+    res["cls_recall"] = hits / positives if positives else float("nan")
+    return res
 
 
 def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDataset | None,

@@ -144,3 +144,15 @@ def test_five_sweep_ablation_changes_the_input_channels(tmp_path):
     model, preset, _, _ = load_checkpoint(tmp_path / "r" / "last.pt")
     assert preset.time.num_sweeps == 2
     assert model.in_channels == TINY.grid.Z * 2 + 2
+
+
+def test_validation_samples_span_the_whole_split():
+    """Validation draws from every part of the split (its first samples are one episode)."""
+    from nmp_sumo.train import TrainConfig, _val_batches
+
+    batches = list(_val_batches(list(range(100)), TrainConfig(batch_size=8, val_batches=3)))
+    flat = [i for b in batches for i in b]
+    assert [len(b) for b in batches] == [8, 8, 8]
+    assert flat[0] == 0 and flat[-1] == 99 and flat == sorted(set(flat))
+    assert list(_val_batches(list(range(5)), TrainConfig(batch_size=8, val_batches=3))) == [[0, 1, 2, 3, 4]]
+    assert list(_val_batches([], TrainConfig())) == []
