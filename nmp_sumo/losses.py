@@ -48,6 +48,7 @@ class LossConfig:
     """Weights and sampling of the multi-task loss."""
 
     alpha: float = 1.0  # regression weight in L_perception
+    cls_weight: float = 1.0  # classification weight in L_perception (the paper: 1)
     beta: float = 0.1  # planning weight in L
     reg_weights: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)  # (l_x, l_y, s_w, s_h, sin, cos)
     neg_ratio: float = 3.0  # hard negatives per positive anchor
@@ -63,7 +64,7 @@ class LossConfig:
     def __post_init__(self) -> None:
         if len(self.reg_weights) != 6:
             raise ValueError(f"reg_weights: needs 6 values, got {len(self.reg_weights)}")
-        for name in ("alpha", "beta", "neg_ratio", "gamma", "random_init_speed"):
+        for name in ("alpha", "cls_weight", "beta", "neg_ratio", "gamma", "random_init_speed"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
         if self.num_negatives < 1:
@@ -215,7 +216,7 @@ def total_loss(out: NMPOutput, batch: Batch, targets: tuple[torch.Tensor, ...] |
         logits, reg_p = flatten_outputs(out)
         cls = classification_loss(logits, label, cfg).mean()
         reg = regression_loss(reg_p, reg_t, reg_valid, label, cfg).mean()
-    perception = cls + cfg.alpha * reg
+    perception = cfg.cls_weight * cls + cfg.alpha * reg
     plan = zero
     if neg is not None:
         plan = planning_loss(out.cost, batch.demo.to(out.cost.device), neg, grid, cfg).mean()
