@@ -79,8 +79,9 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     data, held, run = out / "data", out / "data_heldout", out / "run"
     scen = ["--scenario", "traffic_light", "--scenario", "unprotected_left"]
+    # one sample per ego every 0.5 s: a few minutes of fine-tuning sees more distinct scenes
     common = ["--preset", "cpu", "--duration", str(size.duration), "--egos", str(size.egos),
-              "--workers", str(a.workers)]
+              "--stride", "5", "--workers", str(a.workers)]
     _run("generate", generate.main, ["generate", *scen, "--episodes", str(size.train_episodes), "--seed",
                                      str(a.seed), "--split", "train", "--out", str(data), *common])
     _run("generate held-out", generate.main, ["generate", *scen, "--episodes", "2", "--seed",
