@@ -48,3 +48,19 @@ def test_init_from_starts_from_those_weights_and_checks_the_model(tmp_path):
         torch.testing.assert_close(v, wa[k], atol=2e-3, rtol=2e-3, msg=k)
     with pytest.raises(UserError, match="init_from"):
         train(quick(init_from=str(tmp_path / "a.pt"), model="ego-motion"), ds, None, tmp_path / "c")
+
+
+def test_the_five_sweep_ablation_starts_from_a_full_input_nmp(tmp_path):
+    """init_from a T'-sweep NMP into the fewer-sweeps ablation: block 1 keeps the filters of the
+    newest sweeps and of the map; everything else is copied."""
+    ds = SyntheticDataset(TINY, 8, seed=0)
+    train(quick(), ds, None, tmp_path / "a")
+    cfg = quick(init_from=str(tmp_path / "a" / "last.pt"), input_sweeps=2, lr=1e-12, warmup_steps=0, steps=1)
+    train(cfg, ds, None, tmp_path / "b")
+    ma, *_ = load_checkpoint(tmp_path / "a" / "last.pt")
+    mb, *_ = load_checkpoint(tmp_path / "b" / "last.pt")
+    z, m = TINY.grid.Z, ds.map_channels
+    wa, wb = ma.block1[0].weight, mb.block1[0].weight
+    assert wb.shape[1] == 2 * z + m and wa.shape[1] == TINY.time.num_sweeps * z + m
+    torch.testing.assert_close(wb, torch.cat([wa[:, :2 * z], wa[:, wa.shape[1] - m:]], 1), atol=1e-6, rtol=0)
+    torch.testing.assert_close(mb.block2[0].weight, ma.block2[0].weight, atol=1e-6, rtol=0)
