@@ -142,15 +142,6 @@ def in_channels(preset: Preset, map_channels: int) -> int:
     return preset.grid.Z * preset.time.num_sweeps + map_channels
 
 
-def _keep_sweeps(state: dict, kept: int, map_channels: int) -> dict:
-    """An NMP state dict whose first convolution sees only the first ``kept`` sweep channels
-    and the last ``map_channels`` (what :func:`select_channels` keeps)."""
-    out = dict(state)
-    w = state["block1.0.weight"]
-    out["block1.0.weight"] = torch.cat([w[:, :kept], w[:, w.shape[1] - map_channels:]], 1)
-    return out
-
-
 def select_channels(inputs: torch.Tensor, z: int, sweeps: int, map_channels: int) -> torch.Tensor:
     """Keep the first ``sweeps`` sweeps (the most recent) and the map: ``(B, C, H, W)``."""
     if inputs.shape[1] == z * sweeps + map_channels:
@@ -518,8 +509,8 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
                 and init["in_channels"] == in_channels(base, m) != in_channels(preset, m):
             # the "5 sweeps" ablation from a full-input NMP: block 1 keeps the filters of the
             # sweeps it still sees (the newest) and of the map
-            init = dict(init, model=_keep_sweeps(init["model"], preset.grid.Z * preset.time.num_sweeps, m),
-                        in_channels=in_channels(preset, m))
+            w = select_channels(init["model"]["block1.0.weight"], preset.grid.Z, preset.time.num_sweeps, m)
+            init = dict(init, model={**init["model"], "block1.0.weight": w}, in_channels=in_channels(preset, m))
         if init.get("model_kind", "nmp") != cfg.model or init["train_cfg"]["preset"] != cfg.preset \
                 or init["in_channels"] != in_channels(preset, m):
             raise UserError(f"init_from: {cfg.init_from} is a {init.get('model_kind', 'nmp')!r} "

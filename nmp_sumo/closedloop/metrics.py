@@ -189,9 +189,7 @@ def red_light_violations(states, queries: MapQueries, look_ahead: int = 100) -> 
         return 0
     p0, p1 = fb[:-1], fb[1:]
     cross = segments_intersect(p0[:, None], p1[:, None], st_pts[None, :, 0], st_pts[None, :, 1])
-    end = vm.lane_off[vm.stop_lane + 1]
-    fwd = vm.lane_pts[end - 1] - vm.lane_pts[end - 2]  # (S, 2) each stop line's direction of travel
-    cross &= ((p1 - p0) @ fwd.T) > 0
+    cross &= ((p1 - p0) @ queries.stop_direction.T) > 0  # in the lane's direction of travel
     lanes = [s.ego.lane for s in states]
     n = 0
     for k in np.flatnonzero(cross.any(axis=1)) + 1:
@@ -200,9 +198,8 @@ def red_light_violations(states, queries: MapQueries, look_ahead: int = 100) -> 
         red_all = None
         for si in np.flatnonzero(cross[k - 1]):
             c = _link_of(vm, str(vm.lane_ids[vm.stop_lane[si]]), via) if via else -1
-            tls = str(vm.link_tls[c]) if c >= 0 else ""
-            if tls:  # the link the ego then took: its own signal (a red straight beside a green arrow)
-                red = sig.get((tls, int(vm.link_tls_index[c])), "") in RED_STATES
+            if c >= 0 and vm.link_tls[c]:  # the link the ego then took: its own signal
+                red = _link_state(vm, c, sig) in RED_STATES  # (a red straight beside a green arrow)
             else:  # not resolved (off its lanes, the episode ended): every link of the lane red
                 if red_all is None:
                     red_all = set(queries.red_stop_lines(states[k].signals).tolist())
@@ -211,6 +208,13 @@ def red_light_violations(states, queries: MapQueries, look_ahead: int = 100) -> 
                 n += 1
                 break
     return n
+
+
+def _link_state(vm: VectorMap, c: int, sig: dict) -> str:
+    """Link ``c``'s state now: its signal's (``sig``: ``{(tls_id, link_index): state}``, "" when
+    absent) if it is signalled, else its fixed junction state from the net."""
+    tls = str(vm.link_tls[c])
+    return sig.get((tls, int(vm.link_tls_index[c])), "") if tls else str(vm.link_state[c])
 
 
 def _link_of(vm: VectorMap, from_lane: str, via_lane: str) -> int:
@@ -237,7 +241,7 @@ def failures_to_yield(states, vm: VectorMap, ttc: float = YIELD_TTC) -> int:
         st = states[k]
         sig = {(s.tls_id, s.link_index): s.state for s in st.signals}
         tls = str(vm.link_tls[c])
-        state = sig.get((tls, int(vm.link_tls_index[c])), "") if tls else str(vm.link_state[c])
+        state = _link_state(vm, c, sig)
         if not ((tls and state == "g") or (not tls and state in YIELD_STATES)):
             continue
         junction = junction_of(lanes[k])
@@ -267,7 +271,7 @@ def _priority_vehicle_near(st: WorldState, vm: VectorMap, junction: str, conflic
                 if v < 0 or junction_of(str(vm.lane_ids[v])) != junction:
                     continue
                 tls = str(vm.link_tls[c])
-                st_c = sig.get((tls, int(vm.link_tls_index[c])), "") if tls else str(vm.link_state[c])
+                st_c = _link_state(vm, c, sig)
                 if (tls and st_c == "G") or (not tls and st_c in "MO"):
                     prio = True
                     break

@@ -10,7 +10,7 @@ count at t = 0.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Protocol
 
@@ -63,21 +63,9 @@ def resolve_source(source: str, seed: int, routes: str | None = None) -> Episode
 
 class SampleSink(Protocol):
     """Where :func:`make_samples` puts each sample's tensors as it renders them (a
-    :class:`nmp_sumo.dataset.store.ShardWriter`, or :class:`InMemorySink`)."""
+    :class:`nmp_sumo.dataset.store.ShardWriter`)."""
 
     def add(self, occupancy: np.ndarray, map_raster: np.ndarray) -> None: ...
-
-
-@dataclass
-class InMemorySink:
-    """Keeps every sample's tensors (tests, small episodes)."""
-
-    lidar: list[np.ndarray] = field(default_factory=list)  # (Z*T', H, W) uint8 each
-    maps: list[np.ndarray] = field(default_factory=list)  # (M, H, W) uint8 each
-
-    def add(self, occupancy: np.ndarray, map_raster: np.ndarray) -> None:
-        self.lidar.append(np.array(occupancy, np.uint8))
-        self.maps.append(np.array(map_raster, np.uint8))
 
 
 def _frames(log: EpisodeLog) -> tuple[list[WorldState], list[dict[str, int]]]:

@@ -113,15 +113,6 @@ class ShardWriter:
             self.abort()  # an exception, or never finished: nothing is published
 
 
-def write_shard(path: Path, labels: dict[str, np.ndarray], lidar: list[np.ndarray],
-                maps: list[np.ndarray]) -> None:
-    """Write a whole shard at once (atomically, deterministic bytes)."""
-    with ShardWriter(path) as w:
-        for occ, mp in zip(lidar, maps):
-            w.add(occ, mp)
-        w.finish(labels)
-
-
 class Shard:
     """Random access to one shard's samples (the zip stays open)."""
 
@@ -153,8 +144,7 @@ class Shard:
         c, h, w = self.lidar_shape
         mp = self.map(s)
         out = np.empty((c + mp.shape[0], h, w), np.uint8)
-        bits = self._read(f"lidar/{s}.npy")
-        out[:c] = np.unpackbits(bits, count=c * h * w).reshape(c, h, w)
+        out[:c] = self.lidar(s)
         out[c:] = mp
         return out
 

@@ -166,6 +166,9 @@ class MapQueries:
         self._junction_grid = _SegmentGrid(self._junction_box.reshape(-1, 2, 2), cell)
         st = vm.stop_pts
         self._stop_grid = _SegmentGrid(st, cell)
+        # each stop line's direction of travel: its lane's last centre-line segment
+        end = vm.lane_off[vm.stop_lane + 1]
+        self.stop_direction = (vm.lane_pts[end - 1] - vm.lane_pts[end - 2]).reshape(-1, 2)  # (S, 2)
 
     # --- drivable ---------------------------------------------------------------------------
     def points_on_drivable(self, pts: np.ndarray) -> np.ndarray:
@@ -280,11 +283,7 @@ class MapQueries:
         if len(qi):
             st = self.vm.stop_pts[si]
             hit = segments_intersect(a[qi], b[qi], st[:, 0], st[:, 1])
-            # direction of travel of the lane at its end
-            lanes = self.vm.stop_lane[si]
-            end = self.vm.lane_off[lanes + 1]
-            fwd = self.vm.lane_pts[end - 1] - self.vm.lane_pts[end - 2]
-            hit &= np.sum((b[qi] - a[qi]) * fwd, axis=1) > 0
+            hit &= np.sum((b[qi] - a[qi]) * self.stop_direction[si], axis=1) > 0
             flat = np.zeros(len(a), dtype=bool)
             flat[qi[hit]] = True
             out[:, 1:] = flat.reshape(n, t - 1)
