@@ -4,7 +4,8 @@ Perception: binary cross-entropy over anchors with hard negative mining (every p
 ``neg_ratio`` x as many highest-loss background anchors, at least ``min_negatives``), plus
 ``alpha`` times a weighted smooth-L1 over the 6 regression outputs of every associated anchor,
 summed over all timesteps where its box exists.  Both are normalized by the sample's number of
-positive anchors (at least 1).
+positive anchors (at least 1).  ``cls_loss="focal"`` replaces the mined BCE by RetinaNet's focal
+loss over every non-ignored anchor (same normalization).
 
 Planning: the max-margin loss of Eq. (costmap_obj), per sample
 
@@ -49,6 +50,9 @@ class LossConfig:
 
     alpha: float = 1.0  # regression weight in L_perception
     cls_weight: float = 1.0  # classification weight in L_perception (the paper: 1)
+    cls_loss: str = "ohem"  # "ohem": the paper's BCE + hard negative mining; "focal": RetinaNet's
+    focal_alpha: float = 0.25  # focal loss: weight of the positives (RetinaNet: 0.25)
+    focal_gamma: float = 2.0  # focal loss: focusing exponent (RetinaNet: 2)
     beta: float = 0.1  # planning weight in L
     reg_weights: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)  # (l_x, l_y, s_w, s_h, sin, cos)
     neg_ratio: float = 3.0  # hard negatives per positive anchor
@@ -67,6 +71,10 @@ class LossConfig:
         for name in ("alpha", "cls_weight", "beta", "neg_ratio", "gamma", "random_init_speed"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
+        if self.cls_loss not in ("ohem", "focal"):
+            raise ValueError(f"cls_loss: expected 'ohem' or 'focal', got {self.cls_loss!r}")
+        if not 0 <= self.focal_alpha <= 1:
+            raise ValueError(f"focal_alpha: must be in [0, 1], got {self.focal_alpha}")
         if self.num_negatives < 1:
             raise ValueError(f"num_negatives: must be >= 1, got {self.num_negatives}")
         if not 0 <= self.p_random_init <= 1:
@@ -126,6 +134,18 @@ def classification_loss(logits: torch.Tensor, label: torch.Tensor, cfg: LossConf
     hard = neg & (rank < k[:, None])
     total = (ce * (pos | hard)).sum(1)
     return total / num_pos.clamp(min=1)
+
+
+def focal_loss(logits: torch.Tensor, label: torch.Tensor, cfg: LossConfig) -> torch.Tensor:
+    """Per-sample focal loss (Lin et al., ICCV 2017) over every non-ignored anchor, normalized by
+    the sample's number of positives (at least 1): logits, label ``(B, N)`` -> ``(B,)``."""
+    y = (label == 1).to(logits.dtype)
+    ce = F.binary_cross_entropy_with_logits(logits, y, reduction="none")
+    p = torch.sigmoid(logits)
+    p_t = p * y + (1 - p) * (1 - y)
+    a_t = cfg.focal_alpha * y + (1 - cfg.focal_alpha) * (1 - y)
+    fl = a_t * (1 - p_t).pow(cfg.focal_gamma) * ce * (label >= 0).to(logits.dtype)
+    return fl.sum(1) / (label == 1).sum(1).clamp(min=1)
 
 
 def regression_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor,
@@ -214,7 +234,8 @@ def total_loss(out: NMPOutput, batch: Batch, targets: tuple[torch.Tensor, ...] |
     if targets is not None:
         label, reg_t, reg_valid = targets
         logits, reg_p = flatten_outputs(out)
-        cls = classification_loss(logits, label, cfg).mean()
+        cls_fn = focal_loss if cfg.cls_loss == "focal" else classification_loss
+        cls = cls_fn(logits, label, cfg).mean()
         reg = regression_loss(reg_p, reg_t, reg_valid, label, cfg).mean()
     perception = cfg.cls_weight * cls + cfg.alpha * reg
     plan = zero

@@ -79,6 +79,41 @@ class SyncableBatchNorm(nn.BatchNorm2d):
         return y * self.weight[None, :, None, None] + self.bias[None, :, None, None]
 
 
+MAP_SCALE = 1.0 / 255.0  # map channels are stored 0..255, LiDAR occupancy 0/1
+
+
+class InputNorm(nn.Module):
+    """Per-channel input scale, the first thing the backbone does: LiDAR occupancy (0/1) as is,
+    the last ``map_channels`` channels (0..255) times :data:`MAP_SCALE`, so that both start on
+    the same footing.  Without it the map's values are 255 times the LiDAR's, every block-1
+    filter's response (and its BatchNorm statistics) is the map's, and the network learns next
+    to nothing from the LiDAR.  ``scale`` is a buffer saved with the weights: a checkpoint
+    carries the normalization it was trained with (one written before it existed loads with
+    all ones)."""
+
+    def __init__(self, in_channels: int, map_channels: int = 0) -> None:
+        super().__init__()
+        if not 0 <= map_channels <= in_channels:
+            raise ValueError(f"map_channels: must be in [0, {in_channels}], got {map_channels}")
+        scale = torch.ones(in_channels)
+        if map_channels:
+            scale[in_channels - map_channels:] = MAP_SCALE
+        self.register_buffer("scale", scale)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return x * self.scale[None, :, None, None].to(x.dtype)
+
+
+def legacy_input_norm(state: dict, model: nn.Module) -> dict:
+    """``state`` with the ``InputNorm`` scales a checkpoint written before they existed lacks
+    added as ones (that checkpoint was trained on the raw 0..255 map)."""
+    out = dict(state)
+    for key, buf in model.state_dict().items():
+        if key.endswith("input_norm.scale") and key not in out:
+            out[key] = torch.ones_like(buf)
+    return out
+
+
 def _conv_bn_relu(cin: int, cout: int) -> list[nn.Module]:
     return [nn.Conv2d(cin, cout, 3, padding=1, bias=False), SyncableBatchNorm(cout),
             nn.ReLU(inplace=True)]
@@ -104,7 +139,7 @@ class NMP(nn.Module):
     """
 
     def __init__(self, cfg: Preset | ModelConfig, in_channels: int,
-                 num_plan_steps: int | None = None) -> None:
+                 num_plan_steps: int | None = None, map_channels: int = 0) -> None:
         super().__init__()
         if isinstance(cfg, Preset):
             mcfg, t = cfg.model, cfg.time.num_plan_steps
@@ -120,6 +155,7 @@ class NMP(nn.Module):
         f = [scaled(n, mcfg.width) for n in mcfg.block_filters]
         d = [scaled(n, mcfg.width) for n in mcfg.deconv_filters]
         a = mcfg.num_anchors
+        self.input_norm = InputNorm(in_channels, map_channels)
         self.block1 = _block(in_channels, f[0], mcfg.block_layers[0])
         self.block2 = _block(f[0], f[1], mcfg.block_layers[1])
         self.block3 = _block(f[1], f[2], mcfg.block_layers[2])
@@ -143,7 +179,7 @@ class NMP(nn.Module):
         """``(B, C, H, W)`` -> features ``(B, f5, H/4, W/4)``."""
         if x.shape[-2] % 8 or x.shape[-1] % 8:
             raise ValueError(f"inputs: H and W must be multiples of 8, got {tuple(x.shape[-2:])}")
-        b1 = F.max_pool2d(self.block1(x), 2)  # 1/2
+        b1 = F.max_pool2d(self.block1(self.input_norm(x)), 2)  # 1/2
         b2 = F.max_pool2d(self.block2(b1), 2)  # 1/4
         b3 = F.max_pool2d(self.block3(b2), 2)  # 1/8
         b4 = self.block4(b3)  # 1/8
@@ -173,6 +209,12 @@ def for_inference(model: NMP) -> NMP:
     from torch.nn.utils.fusion import fuse_conv_bn_eval
 
     fast = copy.deepcopy(model).eval()
+    for mod in list(fast.modules()):  # the input scale goes into block 1's first convolution
+        norm, block1 = getattr(mod, "input_norm", None), getattr(mod, "block1", None)
+        if isinstance(norm, InputNorm) and block1 is not None:
+            with torch.no_grad():
+                block1[0].weight.mul_(norm.scale[None, :, None, None])
+            mod.input_norm = nn.Identity()
     for seq in fast.modules():
         if not isinstance(seq, nn.Sequential):
             continue

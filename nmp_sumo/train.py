@@ -51,7 +51,7 @@ from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.losses import LossConfig, Losses, Negatives, ViolationFn, sample_negatives, \
     stack_targets, total_loss
-from nmp_sumo.model import NMP
+from nmp_sumo.model import NMP, legacy_input_norm
 from nmp_sumo.sample import Batch, SampleDataset, SyntheticDataset, collate
 from nmp_sumo.sampler import plan
 
@@ -153,9 +153,10 @@ def build_model(cfg: TrainConfig, preset: Preset, in_ch: int) -> torch.nn.Module
     """The network that ``cfg.model`` names, freshly initialised (seed it before calling)."""
     if cfg.model == "ego-motion":
         return EgoMotionMLP(preset.time.num_sweeps, preset.time.num_plan_steps)
+    m = in_ch - preset.grid.Z * preset.time.num_sweeps  # the map channels, after the LiDAR's
     if cfg.model == "il":
-        return ILPlanner(preset, in_ch)
-    return NMP(preset, in_ch)
+        return ILPlanner(preset, in_ch, map_channels=m)
+    return NMP(preset, in_ch, map_channels=m)
 
 
 def predict_positions(model: torch.nn.Module, kind: str, inputs: torch.Tensor,
@@ -320,6 +321,22 @@ def _read_checkpoint(path: Path) -> dict:
         raise UserError(f"checkpoint: {path} is not a readable checkpoint ({' '.join(str(e).split())[:120]})") from None
 
 
+def _rescaled_init(state: dict, model: torch.nn.Module) -> dict:
+    """Initial weights ``state`` for ``model`` with the model's own input normalization: where
+    the two scale an input channel differently (a checkpoint from before :class:`InputNorm` has
+    all ones), the first convolution's filters of that channel are rescaled so that the network
+    computes the same function."""
+    out = legacy_input_norm(state, model)
+    for key, new in model.state_dict().items():
+        if not key.endswith("input_norm.scale"):
+            continue
+        conv = key[: -len("input_norm.scale")] + "block1.0.weight"
+        ratio = (out[key] / new).to(out[conv].dtype)
+        out[conv] = out[conv] * ratio[None, :, None, None]
+        out[key] = new.clone()
+    return out
+
+
 def load_checkpoint(path: str | Path) -> tuple[torch.nn.Module, Preset, TrainConfig, int]:
     """Rebuild the model from a checkpoint alone: ``(model in eval mode, preset, cfg, step)``.
 
@@ -333,7 +350,8 @@ def load_checkpoint(path: str | Path) -> tuple[torch.nn.Module, Preset, TrainCon
                         f"differs from this version's {cfg.preset!r}")
     preset = run_preset(cfg)
     model = build_model(cfg, preset, ck["in_channels"])
-    model.load_state_dict({k: (v.float() if v.is_floating_point() else v) for k, v in ck["model"].items()})
+    state = {k: (v.float() if v.is_floating_point() else v) for k, v in ck["model"].items()}
+    model.load_state_dict(legacy_input_norm(state, model))
     model.eval()
     return model, preset, cfg, int(ck["step"])
 
@@ -510,14 +528,18 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
             # the "5 sweeps" ablation from a full-input NMP: block 1 keeps the filters of the
             # sweeps it still sees (the newest) and of the map
             w = select_channels(init["model"]["block1.0.weight"], preset.grid.Z, preset.time.num_sweeps, m)
-            init = dict(init, model={**init["model"], "block1.0.weight": w}, in_channels=in_channels(preset, m))
+            sliced = {"block1.0.weight": w}
+            if "input_norm.scale" in init["model"]:
+                sc = init["model"]["input_norm.scale"][None, :, None, None]
+                sliced["input_norm.scale"] = select_channels(sc, preset.grid.Z, preset.time.num_sweeps, m)[0, :, 0, 0]
+            init = dict(init, model={**init["model"], **sliced}, in_channels=in_channels(preset, m))
         if init.get("model_kind", "nmp") != cfg.model or init["train_cfg"]["preset"] != cfg.preset \
                 or init["in_channels"] != in_channels(preset, m):
             raise UserError(f"init_from: {cfg.init_from} is a {init.get('model_kind', 'nmp')!r} "
                             f"{init['train_cfg']['preset']!r} model with {init['in_channels']} input "
                             f"channels; this run is {cfg.model!r} {cfg.preset!r} with "
                             f"{in_channels(preset, m)}")
-        model.load_state_dict({k: v.float() for k, v in init["model"].items()})
+        model.load_state_dict(_rescaled_init({k: v.float() for k, v in init["model"].items()}, model))
     if ck is not None:
         model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])

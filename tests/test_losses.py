@@ -96,3 +96,19 @@ def test_negatives_deterministic_and_mostly_random_initial_speed():
     v1 = (a.xy[:, :, 1] - a.xy[:, :, 0]).norm(dim=-1) / 0.5  # rough initial speed
     own = (v1 - batch.init_speed[:, None]).abs() < 2.6  # |a| <= 5 m/s^2 over 0.5 s
     assert 0.1 < own.float().mean().item() < 0.5  # ~0.2 obey the ego's speed (+ chance hits)
+
+
+def test_focal_loss_by_hand_ignores_ignored_anchors_and_divides_by_the_positives():
+    import math
+
+    from nmp_sumo.losses import focal_loss
+
+    cfg = LossConfig(cls_loss="focal", focal_alpha=0.25, focal_gamma=2.0)
+    label = torch.tensor([[1, 0, -1, 0]])
+    logits = torch.tensor([[0.0, 3.0, 5.0, -20.0]])
+    s3 = 1 / (1 + math.exp(-3.0))
+    pos = 0.25 * 0.5 ** 2 * math.log(2.0)  # p = 0.5 on the positive
+    neg = 0.75 * s3 ** 2 * -math.log(1 - s3)  # an easy negative at -20 adds ~0
+    assert focal_loss(logits, label, cfg).item() == pytest.approx(pos + neg, rel=1e-5)
+    with pytest.raises(ValueError, match="cls_loss"):
+        LossConfig(cls_loss="hinge")

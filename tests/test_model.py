@@ -72,3 +72,31 @@ def test_the_inference_copy_gives_the_models_cost_volume():
     assert ref.abs().max() > 1e-3  # not a degenerate all-zero output
     torch.testing.assert_close(got, ref, rtol=1e-4, atol=1e-4)
     assert model.training is False and all(q.requires_grad for q in model.parameters())
+
+
+def test_input_norm_divides_only_the_map_channels_by_255_and_folds_into_the_first_conv():
+    """The map (0..255) is scaled to the LiDAR's 0/1 range inside the network: a model with map
+    channels gives what a model without normalization gives on the input with the map divided by
+    255, and the inference copy (scale folded into block 1) gives the same again."""
+    from nmp_sumo.model import MAP_SCALE, for_inference
+
+    p = get_preset("tiny")
+    c, m = 23, 5
+    torch.manual_seed(0)
+    model = NMP(p, c, map_channels=m).eval()
+    assert model.input_norm.scale[: c - m].eq(1).all() and model.input_norm.scale[c - m:].eq(MAP_SCALE).all()
+    raw = NMP(p, c).eval()
+    raw.load_state_dict({**model.state_dict(), "input_norm.scale": torch.ones(c)})
+    x = torch.rand(1, c, p.grid.H, p.grid.W).round()
+    x[:, c - m:] = torch.randint(0, 256, (1, m, p.grid.H, p.grid.W)).float()
+    pre = x.clone()
+    pre[:, c - m:] /= 255.0
+    with torch.no_grad():
+        got, ref = model(x).cost, raw(pre).cost
+        fast = for_inference(model)(x.contiguous(memory_format=torch.channels_last)).cost
+    torch.testing.assert_close(got, ref, atol=1e-5, rtol=1e-5)
+    torch.testing.assert_close(fast, ref, atol=1e-4, rtol=1e-4)
+    with torch.no_grad():  # the check can fail: unscaled, the map changes the features
+        assert (raw.backbone(x) - raw.backbone(pre)).abs().max() > 1e-2
+    with pytest.raises(ValueError, match="map_channels"):
+        NMP(p, c, map_channels=c + 1)

@@ -64,3 +64,38 @@ def test_the_five_sweep_ablation_starts_from_a_full_input_nmp(tmp_path):
     assert wb.shape[1] == 2 * z + m and wa.shape[1] == TINY.time.num_sweeps * z + m
     torch.testing.assert_close(wb, torch.cat([wa[:, :2 * z], wa[:, wa.shape[1] - m:]], 1), atol=1e-6, rtol=0)
     torch.testing.assert_close(mb.block2[0].weight, ma.block2[0].weight, atol=1e-6, rtol=0)
+
+
+def _strip_input_norm(src, dst):
+    """A checkpoint as written before InputNorm existed (no ``input_norm.scale``)."""
+    ck = torch.load(src, map_location="cpu", weights_only=False)
+    ck["model"] = {k: v for k, v in ck["model"].items() if not k.endswith("input_norm.scale")}
+    torch.save(ck, dst)
+    return dst
+
+
+def test_new_models_scale_the_map_and_a_checkpoint_from_before_loads_unscaled(tmp_path):
+    from nmp_sumo.model import MAP_SCALE
+
+    ds = SyntheticDataset(TINY, 8, seed=0)
+    train(quick(), ds, None, tmp_path / "a")
+    m_new, *_ = load_checkpoint(tmp_path / "a" / "last.pt")
+    c, m = m_new.in_channels, ds.map_channels
+    assert m_new.input_norm.scale[c - m:].eq(MAP_SCALE).all() and m_new.input_norm.scale[:c - m].eq(1).all()
+    old = _strip_input_norm(tmp_path / "a" / "last.pt", tmp_path / "old.pt")
+    m_old, *_ = load_checkpoint(old)
+    assert m_old.input_norm.scale.eq(1).all()
+
+
+def test_init_from_a_checkpoint_from_before_input_norm_keeps_the_function(tmp_path):
+    """Its block-1 filters of the map are multiplied by 255 where the new model divides by 255."""
+    ds = SyntheticDataset(TINY, 8, seed=0)
+    train(quick(), ds, None, tmp_path / "a")
+    old = _strip_input_norm(tmp_path / "a" / "last.pt", tmp_path / "old.pt")
+    train(quick(init_from=str(old), lr=1e-12, warmup_steps=0, steps=1), ds, None, tmp_path / "b")
+    ma, *_ = load_checkpoint(old)
+    mb, *_ = load_checkpoint(tmp_path / "b" / "last.pt")
+    c, m = ma.in_channels, ds.map_channels
+    wa, wb = ma.block1[0].weight, mb.block1[0].weight
+    torch.testing.assert_close(wb[:, :c - m], wa[:, :c - m], atol=1e-5, rtol=1e-5)
+    torch.testing.assert_close(wb[:, c - m:], wa[:, c - m:] * 255.0, atol=1e-3, rtol=1e-4)

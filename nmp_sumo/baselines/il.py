@@ -27,17 +27,18 @@ from torch import nn
 
 from nmp_sumo.baselines.ego_motion import EgoMotionMLP, future_from_offsets
 from nmp_sumo.config import Preset
-from nmp_sumo.model import _block, scaled
+from nmp_sumo.model import InputNorm, _block, scaled
 
 
 class Backbone(nn.Module):
     """The NMP backbone alone: ``(B, C, H, W)`` -> ``(B, f5, H/4, W/4)`` (see :mod:`nmp_sumo.model`)."""
 
-    def __init__(self, preset: Preset, in_channels: int) -> None:
+    def __init__(self, preset: Preset, in_channels: int, map_channels: int = 0) -> None:
         super().__init__()
         m = preset.model
         f = [scaled(n, m.width) for n in m.block_filters]
         self.out_channels = f[4]
+        self.input_norm = InputNorm(in_channels, map_channels)
         self.block1 = _block(in_channels, f[0], m.block_layers[0])
         self.block2 = _block(f[0], f[1], m.block_layers[1])
         self.block3 = _block(f[1], f[2], m.block_layers[2])
@@ -47,7 +48,7 @@ class Backbone(nn.Module):
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if x.shape[-2] % 8 or x.shape[-1] % 8:
             raise ValueError(f"inputs: H and W must be multiples of 8, got {tuple(x.shape[-2:])}")
-        b1 = F.max_pool2d(self.block1(x), 2)
+        b1 = F.max_pool2d(self.block1(self.input_norm(x)), 2)
         b2 = F.max_pool2d(self.block2(b1), 2)
         b3 = F.max_pool2d(self.block3(b2), 2)
         b4 = self.block4(b3)
@@ -60,11 +61,12 @@ class ILPlanner(nn.Module):
     """``(inputs (B, C, H, W), ego_past (B, T', 2))`` -> future positions ``(B, T, 2)`` [m]."""
 
     def __init__(self, preset: Preset, in_channels: int, hidden: int = 256,
-                 reduce_channels: int = 16, pool_hw: tuple[int, int] = (8, 4)) -> None:
+                 reduce_channels: int = 16, pool_hw: tuple[int, int] = (8, 4),
+                 map_channels: int = 0) -> None:
         super().__init__()
         self.in_channels = in_channels
         self.num_future = preset.time.num_plan_steps
-        self.backbone = Backbone(preset, in_channels)
+        self.backbone = Backbone(preset, in_channels, map_channels)
         self.reduce = nn.Conv2d(self.backbone.out_channels, reduce_channels, 1)
         self.pool_hw = tuple(pool_hw)
         self.ego_motion = EgoMotionMLP(preset.time.num_sweeps, self.num_future)
