@@ -82,6 +82,10 @@ class TrainConfig:
     map_channels: int = 0  # M; 0 = take it from the dataset
     plan_samples: int = 1000  # candidates per validation plan
     init_from: str = ""  # checkpoint whose weights start this run (fine-tuning); "" = random init
+    # the detector's operating point: detections at least this probable are the ones kept for
+    # Table 1 (forecasting) and as the Manual-cost baseline's obstacles; it travels with the
+    # checkpoint (``export_checkpoint(..., det_threshold=...)`` sets it from a validation eval)
+    det_threshold: float = 0.5
     tensorboard: bool = True
     progress: bool = True
     loss: LossConfig = field(default_factory=LossConfig)
@@ -102,6 +106,8 @@ class TrainConfig:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
         if self.lr <= 0:
             raise ValueError(f"lr: must be > 0, got {self.lr}")
+        if not 0 <= self.det_threshold <= 1:
+            raise ValueError(f"det_threshold: must be in [0, 1], got {self.det_threshold}")
         if self.detection_only and self.planning_only:
             raise ValueError("detection_only: cannot be combined with planning_only")
 
@@ -293,12 +299,16 @@ def save_checkpoint(out_dir: Path, step: int, model: torch.nn.Module, opt, sched
     return last
 
 
-def export_checkpoint(src: str | Path, dst: str | Path, half: bool = True) -> Path:
+def export_checkpoint(src: str | Path, dst: str | Path, half: bool = True,
+                      det_threshold: float | None = None) -> Path:
     """A weights-only copy of a checkpoint (no optimizer / scheduler / RNG state; float16
     weights when ``half``) that :func:`load_checkpoint` reads like the original: what ships
-    inside the package."""
+    inside the package.  ``det_threshold`` replaces the detector's operating point."""
     ck = _read_checkpoint(Path(src))
     out = {k: ck[k] for k in ("preset", "train_cfg", "step", "map_channels", "model_kind", "in_channels")}
+    if det_threshold is not None:
+        TrainConfig.from_dict({**ck["train_cfg"], "det_threshold": float(det_threshold)})  # checks it
+        out["train_cfg"] = {**ck["train_cfg"], "det_threshold": float(det_threshold)}
     out["model"] = {k: (v.half() if half and v.is_floating_point() else v) for k, v in ck["model"].items()}
     _atomic_save(out, Path(dst))
     return Path(dst)

@@ -189,3 +189,18 @@ def test_forecast_ignores_unmatched_and_reports_none_without_pairs():
     assert acc.add(far, np.array([0.9]), b, v, p) == 0
     assert acc.add(b, np.array([0.2]), b, v, p) == 0  # under the score threshold
     assert all(x is None for x in acc.result(TIMES)["l2"].values())
+
+
+def test_operating_point_is_the_threshold_of_highest_f1_by_hand():
+    """3 vehicles; detections by score: TP 0.9, FP 0.8, TP 0.6, FP 0.4, FP 0.3.  F1 after each:
+    2/4, 2/5, 4/6, 4/7, 4/8 -> keep p >= 0.6: precision 2/3, recall 2/3."""
+    b, v, p = _gt(0.0, 20.0, 40.0)
+    far = np.array([[0, 30.0, 4, 2, 0], [0, -30.0, 4, 2, 0], [0, 60.0, 4, 2, 0]])
+    det = np.concatenate([b[:1, 0], far[:1], b[1:2, 0], far[1:]])
+    acc = DetectionAccumulator()
+    acc.add(det, np.array([0.9, 0.8, 0.6, 0.4, 0.3]), b, v, p)
+    op = acc.operating_point(0.5)
+    assert op == pytest.approx({"threshold": 0.6, "precision": 2 / 3, "recall": 2 / 3, "f1": 2 / 3})
+    empty = DetectionAccumulator()
+    empty.add(np.zeros((0, 5)), np.zeros(0), b, v, p)
+    assert empty.operating_point(0.5) is None

@@ -99,3 +99,16 @@ def test_init_from_a_checkpoint_from_before_input_norm_keeps_the_function(tmp_pa
     wa, wb = ma.block1[0].weight, mb.block1[0].weight
     torch.testing.assert_close(wb[:, :c - m], wa[:, :c - m], atol=1e-5, rtol=1e-5)
     torch.testing.assert_close(wb[:, c - m:], wa[:, c - m:] * 255.0, atol=1e-3, rtol=1e-4)
+
+
+def test_the_detector_operating_point_travels_with_the_exported_checkpoint(tmp_path):
+    from nmp_sumo.planning.learned import planner_from_checkpoint
+
+    ds = SyntheticDataset(TINY, 8, seed=0)
+    train(quick(), ds, None, tmp_path / "a")
+    assert load_checkpoint(tmp_path / "a" / "last.pt")[2].det_threshold == 0.5
+    dst = export_checkpoint(tmp_path / "a" / "last.pt", tmp_path / "a.pt", det_threshold=0.3)
+    assert load_checkpoint(dst)[2].det_threshold == 0.3
+    assert planner_from_checkpoint(dst, manual=True).cost_cfg.score_threshold == 0.3
+    with pytest.raises(ValueError, match="det_threshold"):
+        export_checkpoint(tmp_path / "a" / "last.pt", tmp_path / "b.pt", det_threshold=1.5)

@@ -1,6 +1,6 @@
 """Benchmark of the NMP network, the planner and training throughput on this machine.
 
-    nmp-sumo bench model [--json] [--map-channels 14] [--presets tiny,cpu,paper] [--threads N]
+    nmp-sumo bench model [--json] [--map-channels 13] [--presets tiny,cpu,paper] [--threads N]
 
 Prints a table, then (with ``--json``) one JSON line with ``forward_ms``, ``gflops``,
 ``matmul_gflops``, ``efficiency`` (each per preset), ``train_samples_per_s``, ``plan_ms`` and
@@ -23,6 +23,7 @@ import torch
 from nmp_sumo.config import get_preset
 from nmp_sumo.model import NMP, count_macs, for_inference
 from nmp_sumo.sample import SyntheticDataset
+from nmp_sumo.sensors import MAP_CHANNELS
 from nmp_sumo.sampler import plan, sample_trajectories, score
 from nmp_sumo.train import PrepareBatch, TrainConfig, _step_losses, apply_overrides
 
@@ -47,7 +48,7 @@ def forward_time(name: str, m: int, reps: int) -> tuple[float, int, str]:
     p = get_preset(name)
     c = p.grid.Z * p.time.num_sweeps + m
     torch.manual_seed(0)
-    model = NMP(p, c).eval()
+    model = NMP(p, c, map_channels=m).eval()
     x = torch.rand(1, c, p.grid.H, p.grid.W)
     macs = count_macs(model, x)
     best, fmt = float("inf"), ""
@@ -63,16 +64,16 @@ def forward_time(name: str, m: int, reps: int) -> tuple[float, int, str]:
 
 def train_samples_per_s(batch: int = 4, steps: int = 3) -> float:
     p = get_preset("cpu")
-    ds = SyntheticDataset(p, 16, map_channels=14)
+    ds = SyntheticDataset(p, 16, map_channels=MAP_CHANNELS)
     cfg = apply_overrides(TrainConfig(preset="cpu", batch_size=batch), [])
     torch.manual_seed(0)
-    model = NMP(p, p.grid.Z * p.time.num_sweeps + 14)
+    model = NMP(p, p.grid.Z * p.time.num_sweeps + MAP_CHANNELS, map_channels=MAP_CHANNELS)
     opt = torch.optim.AdamW(model.parameters(), lr=1e-4)
     prep_fn = PrepareBatch(p, cfg, None)
 
     def one(step: int) -> None:
         prep = prep_fn([(step, i, ds[i]) for i in range(step * batch % 16, step * batch % 16 + batch)])
-        ls = _step_losses(model, prep, p, cfg, torch.device("cpu"), 14)
+        ls = _step_losses(model, prep, p, cfg, torch.device("cpu"), MAP_CHANNELS)
         opt.zero_grad()
         ls.total.backward()
         opt.step()
@@ -89,7 +90,7 @@ def planner_times(m: int) -> tuple[float, float, float]:
     p = get_preset("cpu")
     c = p.grid.Z * p.time.num_sweeps + m
     torch.manual_seed(0)
-    model = for_inference(NMP(p, c).eval())  # what NMPPlanner runs: BN folded, channels-last
+    model = for_inference(NMP(p, c, map_channels=m).eval())  # what NMPPlanner runs: BN folded, channels-last
     x = torch.rand(1, c, p.grid.H, p.grid.W).contiguous(memory_format=torch.channels_last)
 
     def end_to_end() -> None:
@@ -111,7 +112,7 @@ def planner_times(m: int) -> tuple[float, float, float]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="nmp-sumo bench model", description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print one JSON line last")
-    ap.add_argument("--map-channels", type=int, default=14, help="M, the map raster's channels")
+    ap.add_argument("--map-channels", type=int, default=MAP_CHANNELS, help="M, the map raster's channels")
     ap.add_argument("--presets", default="tiny,cpu,paper")
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0 = torch's default)")
     args = ap.parse_args(argv)

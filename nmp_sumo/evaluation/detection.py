@@ -122,11 +122,8 @@ class DetectionAccumulator:
         """Counted ground-truth boxes (with LiDAR points)."""
         return int(sum(c.sum() for _, c in self._gts))
 
-    def average_precision(self, iou: float) -> float | None:
-        """AP x 100 at BEV IoU ``iou``; None without countable ground truth."""
-        n_gt = self.num_gt
-        if n_gt == 0:
-            return None
+    def _ranked(self, iou: float) -> tuple[np.ndarray, np.ndarray]:
+        """Every considered detection's score and true-positive flag at ``iou``, best first."""
         scores, tps = [], []
         for (db, ds), (gb, counted) in zip(self._dets, self._gts):
             if len(db) == 0:
@@ -144,10 +141,17 @@ class DetectionAccumulator:
                 else:
                     tps.append(False)
                 scores.append(ds[i])
-        if not scores:
+        order = np.argsort(-np.asarray(scores, np.float64), kind="stable")
+        return np.asarray(scores, np.float64)[order], np.asarray(tps, np.float64)[order]
+
+    def average_precision(self, iou: float) -> float | None:
+        """AP x 100 at BEV IoU ``iou``; None without countable ground truth."""
+        n_gt = self.num_gt
+        if n_gt == 0:
+            return None
+        _, tp = self._ranked(iou)
+        if len(tp) == 0:
             return 0.0
-        order = np.argsort(-np.asarray(scores), kind="stable")
-        tp = np.asarray(tps, np.float64)[order]
         ctp, cfp = np.cumsum(tp), np.cumsum(1.0 - tp)
         recall = ctp / n_gt
         precision = ctp / (ctp + cfp)
@@ -155,6 +159,21 @@ class DetectionAccumulator:
         mpre = np.concatenate([[0.0], precision, [0.0]])
         mpre = np.maximum.accumulate(mpre[::-1])[::-1]
         return float(100.0 * np.sum((mrec[1:] - mrec[:-1]) * mpre[1:]))
+
+    def operating_point(self, iou: float = 0.5) -> dict[str, float] | None:
+        """The score threshold of highest F1 at BEV IoU ``iou`` (every detection at least that
+        probable kept) with its precision and recall; None without ground truth or detections."""
+        n_gt = self.num_gt
+        scores, tp = self._ranked(iou)
+        if n_gt == 0 or len(tp) == 0:
+            return None
+        ctp = np.cumsum(tp)
+        k = np.arange(1, len(tp) + 1)
+        last = np.r_[scores[1:] != scores[:-1], True]  # a threshold keeps every tie
+        f1 = np.where(last, 2 * ctp / (k + n_gt), -1.0)
+        i = int(f1.argmax())
+        return {"threshold": float(scores[i]), "precision": float(ctp[i] / k[i]),
+                "recall": float(ctp[i] / n_gt), "f1": float(f1[i])}
 
     def mean_ap(self, ious=MAP_IOUS) -> dict[float, float | None]:
         """``{iou: AP x 100 or None}`` (one class, vehicles: AP is the mAP)."""

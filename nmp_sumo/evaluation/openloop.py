@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from nmp_sumo.baselines.manual_cost import plan_manual, road_mask
+from nmp_sumo.baselines.manual_cost import ManualCostConfig, plan_manual, road_mask
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation import report as rp
@@ -133,7 +133,8 @@ def load_methods(paths: list[str], labels: list[str], ds: SampleDataset, acc: bo
             ab = ablation_id(cfg)
             m = Method(label, "nmp", "Ours-NMP" if ab.startswith("Model 5") else None,
                        PlanningAccumulator(times), model, preset, cfg,
-                       DetectionAccumulator(), ForecastAccumulator(len(times)), ab)
+                       DetectionAccumulator(),
+                       ForecastAccumulator(len(times), score_threshold=cfg.det_threshold), ab)
         else:
             m = Method(label, cfg.model, names[cfg.model],
                        PlanningAccumulator(times), model, preset, cfg)
@@ -289,7 +290,8 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                     d = dets_of[id(m.model)][j]
                     road = road_mask(s.inputs[s.inputs.shape[0] - ds.map_channels:])
                     xy = plan_manual(road, d.boxes, d.scores, s.init_speed, s.init_curvature, g, tc,
-                                     cfg.plan_samples, plan_seed(cfg.seed, i))[0].xy
+                                     cfg.plan_samples, plan_seed(cfg.seed, i),
+                                     ManualCostConfig(score_threshold=m.cfg.det_threshold))[0].xy
                 else:
                     xy, failed = acc_planner.plan(s, tc)
                     m.failures += int(failed)
@@ -342,6 +344,19 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
     for name, t in tables:
         md.append(t.markdown())
         (out / f"{name}.csv").write_text(t.csv())
+    ops = [(m, m.detection.operating_point(0.5)) for m in methods if m.kind == "nmp" and m.perceives]
+    if ops:
+        md += ["### Detector operating point (IoU 0.5)", "",
+               "Table 1 and Manual cost keep the detections at least as probable as the checkpoint's "
+               "`det_threshold`; the threshold of highest F1 on this split is the one to export "
+               "(`export_checkpoint(..., det_threshold=...)`) after an evaluation on a validation split.", "",
+               "| model | det_threshold | best-F1 threshold | precision | recall | F1 |",
+               "|---|---:|---:|---:|---:|---:|"]
+        for m, op in ops:
+            md.append(f"| {m.name} | {m.cfg.det_threshold:.3f} | " + (
+                "— | — | — | — |" if op is None else
+                f"{op['threshold']:.3f} | {op['precision']:.3f} | {op['recall']:.3f} | {op['f1']:.3f} |"))
+        md.append("")
     tmp = out / "tables.md.tmp"
     tmp.write_text("\n".join(md))
     os.replace(tmp, out / "tables.md")
@@ -353,7 +368,9 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
             "map": ({str(t): v for t, v in m.detection.mean_ap().items()} if m.perceives else None),
             "forecast": ({k: {str(t): v for t, v in d.items()}
                           for k, d in m.forecast.result(plan_times).items()} if m.perceives else None),
-            "failed_plans": m.failures}
+            "failed_plans": m.failures,
+            "det_threshold": m.cfg.det_threshold if m.cfg is not None else None,
+            "operating_point": m.detection.operating_point(0.5) if m.perceives else None}
     (out / "results.json").write_text(json.dumps(raw, indent=1))
     return out / "tables.md"
 
@@ -392,7 +409,7 @@ def draw_figures(out: Path, ds: SampleDataset, methods: list[Method], picks, cfg
         det = decode_detections(o, g, cfg.detection)[0]
         cost = o.cost[0].float().cpu()
         pl = plan(cost, s.init_speed, s.init_curvature, g, tc, cfg.plan_samples, plan_seed(cfg.seed, i))
-        keep = det.scores >= 0.5 if m.perceives else np.zeros(len(det), bool)
+        keep = det.scores >= m.cfg.det_threshold if m.perceives else np.zeros(len(det), bool)
         img = figure4(s.inputs, g, tc.num_sweeps, ds.map_channels, pl.xy, s.demo, cost.numpy(),
                       det.boxes[keep], tc.plan_times, f"#{i} {why} {s.key} - {m.name}", s.ego_size)
         save_png(out / "figures" / f"sample_{i:06d}_{why}.png", img)

@@ -140,6 +140,7 @@ def planner_from_checkpoint(path: str | Path, manual: bool = False, num_samples:
     if manual:
         if cfg.planning_only:
             raise UserError(f"checkpoint {path}: a planning-only NMP has no detections for Manual cost")
-        return ManualCostPlanner(model, preset, cfg, num_samples, seed)
+        return ManualCostPlanner(model, preset, cfg, num_samples, seed,
+                                 ManualCostConfig(score_threshold=cfg.det_threshold))
     raise UserError(f"checkpoint {path}: an NMP checkpoint; pass manual=True for the Manual-cost "
                     "baseline (the NMP planner itself is not a baseline)")
