@@ -307,8 +307,8 @@ def export_checkpoint(src: str | Path, dst: str | Path, half: bool = True,
     ck = _read_checkpoint(Path(src))
     out = {k: ck[k] for k in ("preset", "train_cfg", "step", "map_channels", "model_kind", "in_channels")}
     if det_threshold is not None:
-        TrainConfig.from_dict({**ck["train_cfg"], "det_threshold": float(det_threshold)})  # checks it
         out["train_cfg"] = {**ck["train_cfg"], "det_threshold": float(det_threshold)}
+        TrainConfig.from_dict(out["train_cfg"])  # checks it
     out["model"] = {k: (v.half() if half and v.is_floating_point() else v) for k, v in ck["model"].items()}
     _atomic_save(out, Path(dst))
     return Path(dst)

@@ -344,7 +344,9 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
     for name, t in tables:
         md.append(t.markdown())
         (out / f"{name}.csv").write_text(t.csv())
-    ops = [(m, m.detection.operating_point(0.5)) for m in methods if m.kind == "nmp" and m.perceives]
+    # the best-F1 threshold of each perceiving NMP (matching every detection: computed once)
+    op_of = {id(m): m.detection.operating_point(0.5) for m in methods if m.kind == "nmp" and m.perceives}
+    ops = [(m, op_of[id(m)]) for m in methods if id(m) in op_of]
     if ops:
         md += ["### Detector operating point (IoU 0.5)", "",
                "Table 1 and Manual cost keep the detections at least as probable as the checkpoint's "
@@ -370,7 +372,7 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
                           for k, d in m.forecast.result(plan_times).items()} if m.perceives else None),
             "failed_plans": m.failures,
             "det_threshold": m.cfg.det_threshold if m.cfg is not None else None,
-            "operating_point": m.detection.operating_point(0.5) if m.perceives else None}
+            "operating_point": op_of.get(id(m))}
     (out / "results.json").write_text(json.dumps(raw, indent=1))
     return out / "tables.md"
 
