@@ -10,8 +10,10 @@ Importing this module registers ``nmp_sumo/EgoDrive-v0`` (and nothing else has s
   held for the horizon and turned into a 3 s world-frame trajectory (unicycle integration from
   the ego's pose) that the bicycle-model tracker follows for ``sim_steps_per_action`` SUMO steps.
 - **Reward**: metres driven along the ego's heading in the step, ``- collision_penalty`` on a
-  collision onset with the ego.  **Terminated** on a collision or when the ego has driven its
-  route's length; **truncated** after ``max_steps`` actions.
+  collision onset with the ego or when it leaves every lane.  **Terminated** on a collision, when
+  the ego is on no lane any more (``info["terminated"]`` names which; SUMO cannot carry an ego
+  off its lanes, see :data:`nmp_sumo.episode.LEFT_NETWORK`) or when it has driven its route's
+  length; **truncated** after ``max_steps`` actions.
 
 Each ``reset(seed)`` starts a fresh SUMO (one per process): the scenario's demand, ``warmup``
 seconds of traffic (default: the scenario's ego departure time), the ego inserted on its route in
@@ -25,6 +27,7 @@ import numpy as np
 from gymnasium import spaces
 
 from nmp_sumo.config import get_preset
+from nmp_sumo.episode import LEFT_NETWORK
 from nmp_sumo.hdmap.vector import load_vector_map
 from nmp_sumo.scenarios import spec_for_scenario
 from nmp_sumo.sensors import InputRenderer
@@ -100,7 +103,7 @@ class EgoDriveEnv(gym.Env):
         if s is None or st is None or st.ego is None:
             raise RuntimeError("step() before reset()")
         s.command_ego(self._trajectory(st, float(a[0]), float(a[1])))
-        reward, terminated = 0.0, False
+        reward, terminated, why = 0.0, False, ""
         for _ in range(self.sim_steps_per_action):
             prev = st.ego
             st = s.step()
@@ -113,7 +116,11 @@ class EgoDriveEnv(gym.Env):
             self._renderer.sweep(st, st.ego_index)
             if any(st.ego.id in (c.id_a, c.id_b) for c in st.collisions):
                 reward -= self.collision_penalty
-                terminated = True
+                terminated, why = True, "collision"
+                break
+            if not st.ego.lane:  # off every lane: the episode ends (see episode.LEFT_NETWORK)
+                reward -= self.collision_penalty
+                terminated, why = True, LEFT_NETWORK
                 break
             if self._driven >= self._route_len:
                 terminated = True
@@ -122,7 +129,8 @@ class EgoDriveEnv(gym.Env):
             self._state = st
         self._steps += 1
         truncated = (not terminated) and self._steps >= self.max_steps
-        return self._obs(), float(reward), bool(terminated), bool(truncated), {"time": st.time}
+        info = {"time": st.time} | ({"terminated": why} if why else {})
+        return self._obs(), float(reward), bool(terminated), bool(truncated), info
 
     def close(self) -> None:
         if self._session is not None:

@@ -22,6 +22,14 @@ from nmp_sumo.state import Collision, WorldState
 
 Controller = Callable[[Session, WorldState], None]
 
+# The externally driven ego ended up on no lane at all: SUMO's moveToXY (keepRoute=2) found no
+# lane within its search distance of the commanded pose (about 3 m off the lane's edge, or a gap
+# between a junction's internal lanes).  The episode ends there, as a CARLA route ends on a route
+# deviation: stepping on would have SUMO re-map the ego onto whatever internal lane is nearest
+# and, after it leaves that one, crash the process (a segfault in simulationStep, SUMO issues
+# #12063 / #12065 family).
+LEFT_NETWORK = "left_network"
+
 
 @dataclass
 class EpisodeResult:
@@ -42,6 +50,8 @@ class EpisodeResult:
     log: Path | None = None
     steps_to_arrival: int = -1  # steps after the ego's insertion until it arrived (-1: it did not)
     depart_step: int = -1  # steps after the ego's insertion until it appeared in the state
+    # why the episode ended before its duration other than by arriving: '' or LEFT_NETWORK
+    terminated: str = ""
 
     def summary(self) -> dict:
         return {"name": self.name, "seed": self.seed, "status": self.status, "reason": self.reason,
@@ -49,6 +59,7 @@ class EpisodeResult:
                 "route_completion": round(self.route_completion, 4),
                 "ego_collisions": len(self.ego_collisions), "red_light_stops": self.red_light_stops,
                 "red_light_violations": self.red_light_violations, "staged": self.staged,
+                "terminated": self.terminated,
                 "log": str(self.log) if self.log else None}
 
 
@@ -167,6 +178,9 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
                     res.red_light_stops += 1
                     stopped_at = sig[:2]
             prev_sig = sig
+            if st.ego.mode == "external" and not st.ego.lane:
+                res.terminated = LEFT_NETWORK
+                break
             if controller is not None:
                 controller(session, st)
         res.route_completion = 1.0 if res.ego_arrived else min(1.0, driven / route_len)

@@ -182,3 +182,27 @@ def test_bench_drive_reports_the_realtime_factor_per_planner(capsys):
     assert bench_main(["--scenario", "priority_yield", "--steps", "30", "--planners", "sumo,acc", "--json"]) == 0
     res = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert set(res["realtime_factor"]) == {"sumo", "acc"} and all(v > 0 for v in res["realtime_factor"].values())
+
+
+class _VeerPlanner(Planner):
+    """Drives 8 m/s at 0.8 rad left of the ego's heading: straight off the road."""
+
+    name = "veer"
+
+    def plan(self, inp: PlannerInput) -> PlannedTrajectory:
+        t = np.arange(7) * 0.5
+        h = inp.ego.heading + 0.8
+        return PlannedTrajectory(t, np.stack([inp.ego.x + 8.0 * t * np.cos(h), inp.ego.y + 8.0 * t * np.sin(h)], 1))
+
+
+def test_an_ego_driven_off_every_lane_ends_the_episode_scored_not_crashed():
+    """SUMO places an external ego that is on no lane nowhere (lane ''); stepping on can crash
+    it, so the episode ends there with ``terminated = left_network`` and is scored."""
+    from nmp_sumo.closedloop.suites import run_job
+
+    res = run_closed_loop(spec_for_scenario("priority_yield", 2), 2, _VeerPlanner(), steps=300)
+    ep = res.episode
+    assert ep.status == "ok" and ep.terminated == "left_network"
+    assert 10 < ep.steps < 300 and not ep.ego_arrived and 0.0 < ep.route_completion < 1.0
+    out = run_job(Job("acc", None, "priority_yield", 2, steps=300))  # a lane-keeping planner: not ended
+    assert out["status"] == "ok" and out["terminated"] == "" and out["metrics"]["left_network"] is False

@@ -26,3 +26,22 @@ def test_env_checker_passes_and_an_episode_steps():
         assert total > 0.0 and obs["ego"][0] >= speed0  # accelerating straight ahead moves it forward
     finally:
         env.close()
+
+
+def test_steering_off_every_lane_terminates_the_episode_with_its_reason():
+    """Full curvature from the start: the ego circles off its lanes, and the env ends the
+    episode there (SUMO cannot carry an ego that is on no lane) with a penalty."""
+    env = gym.make("nmp_sumo/EgoDrive-v0", scenario="priority_yield", preset="tiny", max_steps=200, warmup=10.0)
+    try:
+        env.reset(seed=3)
+        hi = env.unwrapped.action_space.high
+        term, trunc, info, r, n = False, False, {}, 0.0, 0
+        while not (term or trunc):
+            _, r, term, trunc, info = env.step(np.array([1.0, hi[1]], dtype=np.float32))
+            n += 1
+        assert term and not trunc and n < 200
+        assert info["terminated"] == "left_network"
+        assert env.unwrapped._state.ego.lane == ""  # SUMO placed it on no lane
+        assert r < 0.0  # the penalty outweighs the metre driven
+    finally:
+        env.close()

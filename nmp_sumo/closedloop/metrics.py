@@ -12,6 +12,7 @@ back from an episode log (:func:`trace_from_log`).
 | ``red_light_violations`` | steps at which the ego's front-bumper point crosses, in the lane's direction, a stop line whose signal is red (``r``/``u``) for the link the ego then takes (its next internal lane); when that link cannot be resolved (the ego is off its lanes, or the episode ends first), for every link of that lane | CARLA ``RunningRedLightTest`` (crossing the stop line on red) |
 | ``failures_to_yield`` | junction entries (the ego's lane turns from a normal lane into an internal lane) through a link that must yield — unsignalised ``m``/``s``/``w``/``=``, or a permissive green ``g`` — while a vehicle with priority would reach the ego's conflict area within ``yield_ttc`` = 3 s (rule below) | — (rule stated here) |
 | ``off_road`` | onsets of the ego box (centre and 4 corners) leaving the drivable area (:meth:`MapQueries.on_drivable`); ``off_road_fraction`` of the driven distance | nuPlan ``drivable_area_compliance``; CARLA "outside route lanes" |
+| ``left_network`` | the episode ended early because SUMO could place the ego on no lane (its front bumper about 3 m off every lane); the route completion is what it had driven by then | CARLA leaderboard: a route deviation ends the route |
 | ``solid_yellow_violations`` | onsets of the ego box touching a solid-yellow (opposite-direction) line | the paper's lane-violation term, §3.3 |
 | ``ttc_violations`` | steps where ego and another vehicle, both extrapolated at constant velocity, overlap within 0.95 s (0.1 s steps) while the ego moves and the other is not behind the ego | nuPlan ``time_to_collision_within_bound`` (threshold 0.95 s) |
 | ``speed_limit_compliance`` | ``max(0, 1 - sum(max(0, v - v_lim) dt) / (2.23 m/s x duration))`` with the lane limit of the ego's lane | nuPlan ``speed_limit_compliance`` (``max_overspeed_value_threshold`` 2.23 m/s) |
@@ -332,6 +333,7 @@ class EpisodeMetrics:
     failures_to_yield: int = 0
     off_road: int = 0
     off_road_fraction: float = 0.0
+    left_network: bool = False  # the episode ended because the ego was on no lane (episode.LEFT_NETWORK)
     solid_yellow_violations: int = 0
     ttc_violations: int = 0
     speed_limit_compliance: float = 1.0

@@ -39,7 +39,8 @@ COLUMNS = (
     ("route_completion", "mean", "RC"), ("arrived", "mean", "arrived"),
     ("collisions", "sum", "coll."), ("collisions_at_fault", "sum", "at-fault"),
     ("red_light_violations", "sum", "red"), ("failures_to_yield", "sum", "no-yield"),
-    ("off_road", "sum", "off-road"), ("solid_yellow_violations", "sum", "yellow"),
+    ("off_road", "sum", "off-road"), ("left_network", "sum", "left net"),
+    ("solid_yellow_violations", "sum", "yellow"),
     ("progress_vs_sumo", "mean", "prog/SUMO"), ("time_to_goal", "mean", "t goal [s]"),
     ("comfortable", "mean", "comfort"), ("planning_failures", "sum", "fallbacks"),
     ("plan_latency_ms", "mean", "plan [ms]"), ("driving_score", "mean", "DS"), ("cls", "mean", "CLS"),
@@ -83,6 +84,7 @@ def _run_job(job: Job) -> dict:
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.closedloop.metrics import TraceRecorder, episode_metrics, route_length
     from nmp_sumo.closedloop.planners import make_planner
+    from nmp_sumo.episode import LEFT_NETWORK
     from nmp_sumo.hdmap.queries import MapQueries
     from nmp_sumo.hdmap.vector import load_vector_map
 
@@ -93,13 +95,15 @@ def _run_job(job: Job) -> dict:
     res = run_closed_loop(spec, job.seed, loaded.planner, steps=job.steps, preset=loaded.preset, on_step=rec)
     ep = res.episode
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
-           "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps}
+           "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
+           "terminated": ep.terminated}
     if ep.status != "ok":
         out["status"] = "failed"
         return out
     trace = rec.trace(ep.ego_route, route_length(vm, ep.ego_route), ep.ego_arrived)
     m = episode_metrics(trace, vm, MapQueries(vm))
     m.planning_failures = res.planning_failures
+    m.left_network = ep.terminated == LEFT_NETWORK
     if res.records:
         m.plan_latency_ms = float(np.mean([r.latency for r in res.records]) * 1e3)
     out["metrics"] = m.to_dict()
