@@ -131,7 +131,41 @@ def scaled(filters: int, width: float) -> int:
     return max(1, int(round(filters * width)))
 
 
-class NMP(nn.Module):
+class Backbone(nn.Module):
+    """The backbone alone: ``(B, C, H, W)`` -> ``(B, f5, H/4, W/4)`` (module doc).  The NMP is one
+    (its layers keep their top-level names ``input_norm``, ``block1`` ... in its state dict) and
+    the IL baseline holds one (``backbone.block1`` ...), so the two cannot drift apart."""
+
+    def __init__(self, mcfg: ModelConfig, in_channels: int, map_channels: int = 0) -> None:
+        super().__init__()
+        if in_channels < 1:
+            raise ValueError(f"in_channels: must be >= 1, got {in_channels}")
+        f = [scaled(n, mcfg.width) for n in mcfg.block_filters]
+        self.out_channels = f[4]
+        self.input_norm = InputNorm(in_channels, map_channels)
+        self.block1 = _block(in_channels, f[0], mcfg.block_layers[0])
+        self.block2 = _block(f[0], f[1], mcfg.block_layers[1])
+        self.block3 = _block(f[1], f[2], mcfg.block_layers[2])
+        self.block4 = _block(f[2], f[3], mcfg.block_layers[3])
+        self.block5 = _block(f[0] + f[1] + f[2] + f[3], f[4], mcfg.block_layers[4])
+
+    def features(self, x: torch.Tensor) -> torch.Tensor:
+        """``(B, C, H, W)`` -> features ``(B, f5, H/4, W/4)``."""
+        if x.shape[-2] % 8 or x.shape[-1] % 8:
+            raise ValueError(f"inputs: H and W must be multiples of 8, got {tuple(x.shape[-2:])}")
+        b1 = F.max_pool2d(self.block1(self.input_norm(x)), 2)  # 1/2
+        b2 = F.max_pool2d(self.block2(b1), 2)  # 1/4
+        b3 = F.max_pool2d(self.block3(b2), 2)  # 1/8
+        b4 = self.block4(b3)  # 1/8
+        size = b2.shape[-2:]
+        up = lambda z: F.interpolate(z, size=size, mode="bilinear", align_corners=False)  # noqa: E731
+        return self.block5(torch.cat([F.max_pool2d(b1, 2), b2, up(b3), up(b4)], dim=1))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.features(x)
+
+
+class NMP(Backbone):
     """Backbone + perception header + cost volume head.
 
     ``NMP(preset_or_model_cfg, in_channels, num_plan_steps)``: ``num_plan_steps`` (T) comes from
@@ -140,27 +174,19 @@ class NMP(nn.Module):
 
     def __init__(self, cfg: Preset | ModelConfig, in_channels: int,
                  num_plan_steps: int | None = None, map_channels: int = 0) -> None:
-        super().__init__()
         if isinstance(cfg, Preset):
             mcfg, t = cfg.model, cfg.time.num_plan_steps
         else:
             mcfg, t = cfg, num_plan_steps
         if t is None or t < 1:
             raise ValueError(f"num_plan_steps: must be >= 1 (or given by a Preset), got {t}")
-        if in_channels < 1:
-            raise ValueError(f"in_channels: must be >= 1, got {in_channels}")
+        super().__init__(mcfg, in_channels, map_channels)
         self.cfg = mcfg
         self.in_channels = in_channels
         self.num_plan_steps = t
         f = [scaled(n, mcfg.width) for n in mcfg.block_filters]
         d = [scaled(n, mcfg.width) for n in mcfg.deconv_filters]
         a = mcfg.num_anchors
-        self.input_norm = InputNorm(in_channels, map_channels)
-        self.block1 = _block(in_channels, f[0], mcfg.block_layers[0])
-        self.block2 = _block(f[0], f[1], mcfg.block_layers[1])
-        self.block3 = _block(f[1], f[2], mcfg.block_layers[2])
-        self.block4 = _block(f[2], f[3], mcfg.block_layers[3])
-        self.block5 = _block(f[0] + f[1] + f[2] + f[3], f[4], mcfg.block_layers[4])
         self.cls_head = nn.Sequential(*_conv_bn_relu(f[4], f[4]), nn.Conv2d(f[4], a, 1))
         self.reg_head = nn.Sequential(*_conv_bn_relu(f[4], f[4]), nn.Conv2d(f[4], a * t * 6, 1))
         cost: list[nn.Module] = []
@@ -177,15 +203,7 @@ class NMP(nn.Module):
 
     def backbone(self, x: torch.Tensor) -> torch.Tensor:
         """``(B, C, H, W)`` -> features ``(B, f5, H/4, W/4)``."""
-        if x.shape[-2] % 8 or x.shape[-1] % 8:
-            raise ValueError(f"inputs: H and W must be multiples of 8, got {tuple(x.shape[-2:])}")
-        b1 = F.max_pool2d(self.block1(self.input_norm(x)), 2)  # 1/2
-        b2 = F.max_pool2d(self.block2(b1), 2)  # 1/4
-        b3 = F.max_pool2d(self.block3(b2), 2)  # 1/8
-        b4 = self.block4(b3)  # 1/8
-        size = b2.shape[-2:]
-        up = lambda z: F.interpolate(z, size=size, mode="bilinear", align_corners=False)  # noqa: E731
-        return self.block5(torch.cat([F.max_pool2d(b1, 2), b2, up(b3), up(b4)], dim=1))
+        return self.features(x)
 
     def cost_volume(self, x: torch.Tensor) -> torch.Tensor:
         """Only the cost volume ``(B, T, H, W)`` (what the planner needs): no perception header."""

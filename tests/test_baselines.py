@@ -9,10 +9,10 @@ import pytest
 import torch
 
 from nmp_sumo.baselines.ego_motion import EgoMotionMLP, imitation_loss
-from nmp_sumo.baselines.il import Backbone, ILPlanner
+from nmp_sumo.baselines.il import ILPlanner
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.model import NMP
+from nmp_sumo.model import NMP, Backbone
 from nmp_sumo.sample import SyntheticDataset, collate
 from nmp_sumo.train import TrainConfig, load_checkpoint, main, predict_positions, train
 
@@ -32,10 +32,21 @@ def test_shapes_and_origin():
     assert out.shape == (3, 7, 2) and torch.equal(out[:, 0], torch.zeros(3, 2))
     il = ILPlanner(TINY, 23)
     assert il(torch.zeros(2, 23, TINY.grid.H, TINY.grid.W), past[:2]).shape == (2, 7, 2)
-    n_il = sum(p.numel() for p in Backbone(TINY, 23).parameters())
-    nmp = NMP(TINY, 23)
+    n_il = sum(p.numel() for p in Backbone(TINY.model, 23).parameters())
+    nmp = NMP(TINY, 23, map_channels=3).eval()
     n_nmp = sum(p.numel() for name, p in nmp.named_parameters() if name.startswith("block"))
-    assert n_il == n_nmp  # the very same backbone
+    assert n_il == n_nmp and isinstance(nmp, Backbone)  # the very same backbone
+    # IL's backbone weights (keys backbone.block1...) are the NMP's (block1...): same features
+    il = ILPlanner(TINY, 23, map_channels=3).eval()
+    torch.manual_seed(0)
+    with torch.no_grad():
+        for p in il.backbone.parameters():
+            p.normal_(0, 0.1)
+    missing, unexpected = nmp.load_state_dict(il.backbone.state_dict(), strict=False)
+    assert not unexpected and all(not k.startswith(("block", "input_norm")) for k in missing)
+    x = torch.rand(1, 23, TINY.grid.H, TINY.grid.W) * 255
+    with torch.no_grad():
+        assert torch.equal(nmp.backbone(x), il.backbone(x))
     with pytest.raises(ValueError, match="ego_past"):
         EgoMotionMLP(3, 7)(torch.zeros(2, 4, 2))
 

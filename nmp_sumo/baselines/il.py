@@ -5,9 +5,8 @@ approach.  In addition, the same MLP from Ego-motion forecasting is used to extr
 ego-motion.  These two features are then concatenated and fed into a 3 layer MLP to compute the
 final prediction."
 
-- Backbone: :class:`Backbone`, the NMP backbone block for block (``{2, 2, 3, 6, 5}`` 3x3 convs,
-  ``{32, 64, 128, 256, 256} x width`` filters, multi-scale concatenation at 1/4), built from the
-  same :func:`nmp_sumo.model._block` so that the two cannot drift apart.
+- Backbone: :class:`nmp_sumo.model.Backbone`, the very module the NMP is built on (``{2, 2, 3, 6,
+  5}`` 3x3 convs, ``{32, 64, 128, 256, 256} x width`` filters, multi-scale concatenation at 1/4).
 - The backbone map ``(f5, H/4, W/4)`` becomes a vector by a 1x1 conv to ``reduce_channels``
   followed by adaptive average pooling to ``pool_hw`` cells, flattened (the paper does not say how
   its feature map is turned into the MLP's input; a global average would drop *where* things are,
@@ -27,34 +26,7 @@ from torch import nn
 
 from nmp_sumo.baselines.ego_motion import EgoMotionMLP, future_from_offsets
 from nmp_sumo.config import Preset
-from nmp_sumo.model import InputNorm, _block, scaled
-
-
-class Backbone(nn.Module):
-    """The NMP backbone alone: ``(B, C, H, W)`` -> ``(B, f5, H/4, W/4)`` (see :mod:`nmp_sumo.model`)."""
-
-    def __init__(self, preset: Preset, in_channels: int, map_channels: int = 0) -> None:
-        super().__init__()
-        m = preset.model
-        f = [scaled(n, m.width) for n in m.block_filters]
-        self.out_channels = f[4]
-        self.input_norm = InputNorm(in_channels, map_channels)
-        self.block1 = _block(in_channels, f[0], m.block_layers[0])
-        self.block2 = _block(f[0], f[1], m.block_layers[1])
-        self.block3 = _block(f[1], f[2], m.block_layers[2])
-        self.block4 = _block(f[2], f[3], m.block_layers[3])
-        self.block5 = _block(f[0] + f[1] + f[2] + f[3], f[4], m.block_layers[4])
-
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        if x.shape[-2] % 8 or x.shape[-1] % 8:
-            raise ValueError(f"inputs: H and W must be multiples of 8, got {tuple(x.shape[-2:])}")
-        b1 = F.max_pool2d(self.block1(self.input_norm(x)), 2)
-        b2 = F.max_pool2d(self.block2(b1), 2)
-        b3 = F.max_pool2d(self.block3(b2), 2)
-        b4 = self.block4(b3)
-        size = b2.shape[-2:]
-        up = lambda z: F.interpolate(z, size=size, mode="bilinear", align_corners=False)  # noqa: E731
-        return self.block5(torch.cat([F.max_pool2d(b1, 2), b2, up(b3), up(b4)], dim=1))
+from nmp_sumo.model import Backbone
 
 
 class ILPlanner(nn.Module):
@@ -66,7 +38,7 @@ class ILPlanner(nn.Module):
         super().__init__()
         self.in_channels = in_channels
         self.num_future = preset.time.num_plan_steps
-        self.backbone = Backbone(preset, in_channels, map_channels)
+        self.backbone = Backbone(preset.model, in_channels, map_channels)
         self.reduce = nn.Conv2d(self.backbone.out_channels, reduce_channels, 1)
         self.pool_hw = tuple(pool_hw)
         self.ego_motion = EgoMotionMLP(preset.time.num_sweeps, self.num_future)
