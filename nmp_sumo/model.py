@@ -47,7 +47,8 @@ class NMPOutput:
 
     cls_logits: torch.Tensor  # (B, A, h, w) logit of "a vehicle at anchor k of cell (i, j)"
     reg: torch.Tensor  # (B, A, T, 6, h, w) (l_x, l_y, s_w, s_h, a_sin, a_cos) per timestep
-    cost: torch.Tensor  # (B, T, H, W) cost volume, clipped to [-cost_clip, cost_clip]
+    # (B, T, H, W) cost volume, clipped to [-cost_clip, cost_clip]; None from NMP.perception
+    cost: torch.Tensor | None = None
 
 
 class SyncableBatchNorm(nn.BatchNorm2d):
@@ -210,13 +211,22 @@ class NMP(Backbone):
         clip = self.cfg.cost_clip
         return self.cost_head(self.backbone(x)).clamp(-clip, clip)
 
-    def forward(self, x: torch.Tensor) -> NMPOutput:
-        feat = self.backbone(x)
+    def _perceive(self, feat: torch.Tensor) -> NMPOutput:
         b, _, h, w = feat.shape
         reg = self.reg_head(feat).view(b, self.cfg.num_anchors, self.num_plan_steps, 6, h, w)
+        return NMPOutput(cls_logits=self.cls_head(feat), reg=reg)
+
+    def perception(self, x: torch.Tensor) -> NMPOutput:
+        """Only the perception header (detections + forecasts; ``cost`` is None): what the
+        Manual-cost baseline needs."""
+        return self._perceive(self.backbone(x))
+
+    def forward(self, x: torch.Tensor) -> NMPOutput:
+        feat = self.backbone(x)
+        out = self._perceive(feat)
         clip = self.cfg.cost_clip
-        cost = self.cost_head(feat).clamp(-clip, clip)
-        return NMPOutput(cls_logits=self.cls_head(feat), reg=reg, cost=cost)
+        out.cost = self.cost_head(feat).clamp(-clip, clip)
+        return out
 
 
 def for_inference(model: NMP) -> NMP:

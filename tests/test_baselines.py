@@ -159,3 +159,28 @@ def test_planner_adapters_from_checkpoints(tmp_path):
         assert (out.cost_volume is not None) == (model == "nmp")
     with pytest.raises(UserError, match="manual"):
         planner_from_checkpoint(tmp_path / "nmp" / "last.pt")
+
+
+def test_manual_planner_obstacles_are_the_full_decodes_detections_above_its_threshold(tmp_path):
+    """The closed-loop Manual planner lets only detections above its threshold into NMS; greedy
+    NMS makes that the same set as a full decode, filtered."""
+    from nmp_sumo.baselines.manual_cost import ManualCostConfig
+    from nmp_sumo.evaluation.detection import decode_detections
+    from nmp_sumo.planning.learned import planner_from_checkpoint
+
+    train(quick("nmp", steps=1, batch_size=2), SyntheticDataset(TINY, 2), None, tmp_path)
+    pl = planner_from_checkpoint(tmp_path / "last.pt", manual=True, num_samples=200)
+    with torch.no_grad():  # spread the vehicle probabilities over (0, 1): many overlapping boxes
+        pl.model.cls_head[-1].bias.zero_()
+        pl.model.cls_head[-1].weight.mul_(50.0)
+    x = torch.from_numpy(SyntheticDataset(TINY, 1)[0].inputs[None].astype(np.float32))
+    full = decode_detections(pl.model.eval()(x), TINY.grid)[0]
+    k = len(full.scores) // 2  # a threshold between two detections' scores, half-way down
+    thr = float(full.scores[k] + full.scores[k - 1]) / 2
+    pl = type(pl)(pl.model, pl.preset, pl.cfg, 200, 0, ManualCostConfig(score_threshold=thr))
+    want = full.scores >= thr
+    assert 0 < want.sum() < len(full.scores)  # some above, some below (the test means something)
+    got = pl.obstacles(x)
+    assert len(got) == want.sum()
+    np.testing.assert_allclose(got.scores, full.scores[want], atol=1e-4)
+    np.testing.assert_allclose(got.boxes, full.boxes[want], atol=1e-3)

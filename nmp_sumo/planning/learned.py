@@ -22,8 +22,9 @@ import torch
 from nmp_sumo.baselines.manual_cost import ManualCostConfig, plan_manual, road_mask
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.evaluation.detection import decode_detections
+from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
 from nmp_sumo.geometry import ego_to_world, world_to_ego
+from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import Planner, PlannerInput, PlannedTrajectory
 from nmp_sumo.train import TrainConfig, load_checkpoint, select_channels
 
@@ -108,15 +109,26 @@ class ManualCostPlanner(_Learned):
         super().__init__(model, preset, cfg)
         self.num_samples, self.seed, self.cost_cfg = num_samples, seed, cost_cfg
         self._calls = 0
+        self._fast = for_inference(model)  # BN folded, channels-last
+        # Only detections at least score_threshold probable become obstacles, so only those enter
+        # NMS: greedy NMS suppresses a box only by higher-scored ones, so the obstacles are the
+        # same as after a full decode (which spent most of the plan's time in rotated IoUs).
+        self._det_cfg = DetectionConfig(score_threshold=min(max(DetectionConfig.score_threshold,
+                                                                cost_cfg.score_threshold), 0.999))
 
     def reset(self) -> None:
         self._calls = 0
 
+    def obstacles(self, x: torch.Tensor):
+        """The detections (with forecasts) of input ``(1, C, H, W)`` that become obstacles: those
+        at least ``cost_cfg.score_threshold`` probable."""
+        with torch.no_grad():
+            out = self._fast.perception(x.contiguous(memory_format=torch.channels_last))
+        return decode_detections(out, self.preset.grid, self._det_cfg)[0]
+
     def plan(self, inp: PlannerInput) -> PlannedTrajectory:
         self._check(inp)
-        x = self._inputs(inp)
-        with torch.no_grad():
-            det = decode_detections(self.model(x), self.preset.grid)[0]
+        det = self.obstacles(self._inputs(inp))
         m = inp.inputs.shape[0] - self.preset.grid.Z * get_base_sweeps(self.cfg, self.preset)
         road = road_mask(np.asarray(inp.inputs)[inp.inputs.shape[0] - m:])
         seed = int(np.random.SeedSequence([self.seed, self._calls]).generate_state(1)[0])
