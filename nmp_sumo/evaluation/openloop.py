@@ -269,7 +269,9 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
             with torch.no_grad():
                 if m.kind == "nmp":
                     out = m.model(x)
-                    dets = decode_detections(out, g, cfg.detection)
+                    # a planning-only ablation has no trained perception: decoding its untrained
+                    # scores would spend minutes in NMS for numbers nobody reads
+                    dets = decode_detections(out, g, cfg.detection) if m.perceives else None
                     dets_of[id(m.model)] = dets
                     cost = out.cost.float().cpu()
                 elif m.kind in ("ego-motion", "il"):
