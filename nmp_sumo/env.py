@@ -118,7 +118,7 @@ class EgoDriveEnv(gym.Env):
                 reward -= self.collision_penalty
                 terminated, why = True, "collision"
                 break
-            if not st.ego.lane:  # off every lane: the episode ends (see episode.LEFT_NETWORK)
+            if st.ego.off_network:  # off every lane: the episode ends (see episode.LEFT_NETWORK)
                 reward -= self.collision_penalty
                 terminated, why = True, LEFT_NETWORK
                 break

@@ -178,7 +178,7 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
                     res.red_light_stops += 1
                     stopped_at = sig[:2]
             prev_sig = sig
-            if st.ego.mode == "external" and not st.ego.lane:
+            if st.ego.off_network:
                 res.terminated = LEFT_NETWORK
                 break
             if controller is not None:

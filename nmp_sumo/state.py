@@ -89,6 +89,12 @@ class EgoState:
     route_index: int  # index into route_edges of the current edge
     mode: str  # 'human' or 'external'
 
+    @property
+    def off_network(self) -> bool:
+        """Externally driven and placed by SUMO on no lane (``lane == ''``): SUMO cannot carry
+        it on from here (see :data:`nmp_sumo.episode.LEFT_NETWORK`)."""
+        return self.mode == "external" and not self.lane
+
 
 @dataclass(frozen=True)
 class WorldState:
