@@ -131,6 +131,18 @@ def test_collision_classifier_by_hand(straight):
         assert classify_collision(st, "other", q) == (kind, fault), kind
     st = _state(1, (100.0, y0, 0.0, 0.0), [("other", 96.0, y0, 0.0, 5.0)])
     assert classify_collision(st, "other", q) == (STOPPED_EGO, False)
+    # a faster car merging from the next lane behind-left touches the ego's front-left flank with
+    # its front-right corner, the ego centred in its lane: active-lateral, not at fault (a rule on
+    # the ego's front *quarter* would call it a front hit and blame the ego)
+    st = _state(1, ego, [("other", 99.1, y0 + 1.75, np.deg2rad(-4.0), 12.0)])
+    assert classify_collision(st, "other", q) == (ACTIVE_LATERAL, False)
+    # the same car a little further ahead reaches the ego's front bumper: a front hit, at fault
+    st = _state(1, ego, [("other", 100.4, y0 + 1.75, np.deg2rad(-4.0), 12.0)])
+    assert classify_collision(st, "other", q) == (ACTIVE_FRONT, True)
+    # behind is judged from the rear axle (1.4 m behind the centre), as nuPlan's is_agent_behind:
+    # a car overlapping the rear-left corner whose centre is 150+ deg off the heading is behind
+    st = _state(1, ego, [("other", 96.0, y0 + 1.2, 0.0, 15.0)])
+    assert classify_collision(st, "other", q) == (ACTIVE_REAR, False)
     # side hit while straddling E_0 and E_1 (changing lanes): at fault
     st = _state(1, (100.0, y0 + 1.6, 0.0, 10.0), [("other", 100.0, y0 + 4.6, -np.pi / 2, 3.0)])
     assert classify_collision(st, "other", q) == (ACTIVE_LATERAL, True)

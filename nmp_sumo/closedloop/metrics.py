@@ -22,11 +22,13 @@ back from an episode log (:func:`trace_from_log`).
 
 **At-fault rule** (nuPlan's collision classification, ``no_ego_at_fault_collisions``): at the
 collision onset, *stopped-ego* (ego speed < 0.05 m/s) is not at fault; *stopped-track* (the other
-vehicle < 0.05 m/s) is at fault; otherwise *active-front* — the other box overlaps the front
-quarter of the ego box (the ego's front hits) — is at fault; *active-rear* — it overlaps the rear
-quarter (the other came from behind) — is not at fault; *active-lateral* is at fault when the
-ego box overlaps two or more lanes (changing lanes, or inside a junction where the lane
-connectors overlap), else not.
+vehicle < 0.05 m/s) is at fault; otherwise *active-rear* — the other's centre lies more than 150
+deg off the ego's heading as seen from the ego's rear axle (1.4 m behind its box centre) — is not
+at fault; *active-front* — the other box touches the ego's front bumper (the front edge of its
+box) — is at fault; anything else is *active-lateral*, at fault when the ego box overlaps two or
+more lanes (changing lanes, straddling a lane line, or inside a junction where the lane
+connectors overlap), else not.  These are nuPlan's tests in nuPlan's order (``get_collision_type``:
+stopped ego, stopped track, ``is_agent_behind`` from the rear axle, front-bumper line, lateral).
 
 **Yield rule**: a vehicle has priority over the ego's yielding entry when it is on an internal
 lane of the same junction (already inside), or on a normal lane with a link into that junction
@@ -58,6 +60,8 @@ COMFORT = {  # nuPlan ego_is_comfortable bounds
     "max_abs_lon_jerk": 4.13, "max_abs_yaw_rate": 0.95, "max_abs_yaw_accel": 1.93,
 }
 
+BEHIND_ANGLE_DEG = 150.0  # nuPlan is_agent_behind angle_tolerance
+REAR_AXLE_OFFSET = 1.4  # [m] rear axle behind the box centre (half the tracker's 2.8 m wheelbase)
 STOPPED_EGO, STOPPED_TRACK, ACTIVE_FRONT, ACTIVE_REAR, ACTIVE_LATERAL = (
     "stopped_ego", "stopped_track", "active_front", "active_rear", "active_lateral")
 
@@ -137,7 +141,8 @@ def _dt(states) -> float:
 # --- collisions -------------------------------------------------------------------------------
 
 def classify_collision(st: WorldState, other_id: str, queries: MapQueries | None) -> tuple[str, bool]:
-    """(nuPlan collision type, at fault) of the ego's collision with ``other_id`` at ``st``."""
+    """(nuPlan collision type, at fault) of the ego's collision with ``other_id`` at ``st``, in
+    nuPlan's order of tests (``no_ego_at_fault_collisions``, ``get_collision_type``)."""
     a, i = st.actors, st.ego_index
     j = int(np.flatnonzero(a.ids == other_id)[0])
     boxes = a.boxes()
@@ -146,14 +151,16 @@ def classify_collision(st: WorldState, other_id: str, queries: MapQueries | None
     if a.speed[j] < STOPPED_SPEED:
         return STOPPED_TRACK, True
     eb = boxes[i]
-    c, s = np.cos(eb[4]), np.sin(eb[4])
-    q = 0.25 * eb[2]
-    front = np.array([eb[0] + c * 1.5 * q, eb[1] + s * 1.5 * q, q, eb[3], eb[4]])
-    rear = np.array([eb[0] - c * 1.5 * q, eb[1] - s * 1.5 * q, q, eb[3], eb[4]])
-    if bool(boxes_overlap(front, boxes[j], -1e-6)):
-        return ACTIVE_FRONT, True
-    if bool(boxes_overlap(rear, boxes[j], -1e-6)):
+    fwd = np.array([np.cos(eb[4]), np.sin(eb[4])])
+    # behind: the other's centre more than 150 deg off the ego's heading, seen from its rear axle
+    to_other = boxes[j, :2] - (eb[:2] - REAR_AXLE_OFFSET * fwd)
+    dist = float(np.linalg.norm(to_other))
+    if dist > 1e-9 and float(np.dot(fwd, to_other)) / dist < np.cos(np.deg2rad(BEHIND_ANGLE_DEG)):
         return ACTIVE_REAR, False
+    # front: the other's box touches the ego's front bumper (the front edge of its box)
+    bumper = np.array([eb[0] + fwd[0] * 0.5 * eb[2], eb[1] + fwd[1] * 0.5 * eb[2], 1e-3, eb[3], eb[4]])
+    if bool(boxes_overlap(bumper, boxes[j], -1e-6)):
+        return ACTIVE_FRONT, True
     lanes = queries.lanes_overlapping(eb) if queries is not None else []
     return ACTIVE_LATERAL, len(lanes) >= 2
 
