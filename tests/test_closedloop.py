@@ -140,6 +140,14 @@ def test_drive_cli_errors_are_one_line(tmp_path, capsys):
     assert drive_main(["--planner", "acc", "--suite", "traffic_light,moon", "--episodes", "1",
                        "--seed", "0", "--out", str(tmp_path)]) == 2
     assert "unknown scenario 'moon'" in capsys.readouterr().err
+    # plan commitment: only the sampling planners take it, and only as a weight >= 0
+    assert drive_main(["--planner", "acc", "--commitment", "1", "--scenario", "traffic_light", "--episodes",
+                       "1", "--seed", "0", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "--commitment" in err and "nmp, manual" in err and err.count("\n") == 1
+    assert drive_main(["--planner", "nmp", "--commitment", "-0.5", "--scenario", "traffic_light",
+                       "--episodes", "1", "--seed", "0", "--out", str(tmp_path)]) == 2
+    assert "got -0.5" in capsys.readouterr().err
 
 
 def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(tmp_path):

@@ -18,7 +18,7 @@ import json
 import sys
 from pathlib import Path
 
-from nmp_sumo.closedloop.planners import KNOWN, check_planner
+from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_planner
 from nmp_sumo.closedloop.suites import (SUITES, Job, attach_reference, default_workers, load_episodes,
                                         run_local, run_ray, write_outputs)
 from nmp_sumo.errors import ArgumentParser as _Parser, UserError
@@ -40,6 +40,10 @@ def build_parser() -> argparse.ArgumentParser:
     par.add_argument("--workers", type=int, default=None, help="local worker processes (default: CPU count)")
     par.add_argument("--ray", metavar="ADDRESS", help="run the episodes on this Ray cluster ('auto' for the local one)")
     p.add_argument("--video", action="store_true", help="MP4 of each suite's first episode")
+    p.add_argument("--commitment", type=float, default=None, metavar="W",
+                   help="plan commitment of the sampling planners (nmp, manual): W [cost/m^2] per m^2 "
+                        "of sideways departure from the previous plan; 0 = the paper's planner exactly "
+                        "(default: the planner's own)")
     p.add_argument("--steps", type=int, default=None, help="steps per episode (default: the scenario's duration)")
     p.add_argument("--no-reference", action="store_true",
                    help="skip the SUMO-driver reference episodes (progress_vs_sumo stays empty)")
@@ -76,6 +80,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(a: argparse.Namespace) -> int:
     check_planner(a.planner, a.checkpoint)
+    check_commitment(a.planner, a.commitment)
     if a.episodes < 1:
         raise UserError(f"--episodes: must be >= 1, got {a.episodes}")
     if a.workers is not None and a.workers < 1:
@@ -85,7 +90,7 @@ def _main(a: argparse.Namespace) -> int:
     suites = _suites(a)
     out = Path(a.out)
     seeds = [a.seed + k for k in range(a.episodes)]
-    jobs = [Job(a.planner, a.checkpoint, name, s, net, a.routes, a.steps) for name, net in suites for s in seeds]
+    jobs = [Job(a.planner, a.checkpoint, name, s, net, a.routes, a.steps, a.commitment) for name, net in suites for s in seeds]
     reused: list[dict] = []  # SUMO-driver episodes of an earlier run in --out (same seed and steps)
     ref_jobs: list[Job] = []
     if a.planner != "sumo" and not a.no_reference:
@@ -120,7 +125,7 @@ def _main(a: argparse.Namespace) -> int:
         from nmp_sumo.closedloop.video import record_episode
 
         for name, net in suites:
-            job = Job(a.planner, a.checkpoint, name, seeds[0], net, a.routes, a.steps)
+            job = Job(a.planner, a.checkpoint, name, seeds[0], net, a.routes, a.steps, a.commitment)
             path = out / "videos" / f"{a.planner}_{name}_{seeds[0]}.mp4"
             record_episode(job, path)
             print(f"video: {path}", file=sys.stderr)

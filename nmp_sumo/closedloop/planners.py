@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.hdmap.vector import VectorMap
@@ -21,6 +23,7 @@ from nmp_sumo.planning.pdm import PDMPlanner
 RULE_BASED = ("acc", "pdm", "sumo")
 LEARNED = ("nmp", "manual", "il", "ego-motion")
 KNOWN = LEARNED + RULE_BASED
+SAMPLING = ("nmp", "manual")  # the paper's sampler + argmin: these commit to a plan in closed loop
 
 
 @dataclass(frozen=True)
@@ -54,9 +57,23 @@ def check_planner(name: str, checkpoint: str | Path | None) -> None:
                             f"needs a {want!r} checkpoint")
 
 
-def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap) -> LoadedPlanner:
-    """The planner ``name`` for an episode on the net of ``vm``."""
+def check_commitment(name: str, commitment: float | None) -> None:
+    """``--commitment`` is a weight >= 0 and only for the sampling planners."""
+    if commitment is None:
+        return
+    if name not in SAMPLING:
+        raise UserError(f"--commitment: only the sampling planners ({', '.join(SAMPLING)}) commit to a "
+                        f"plan; --planner {name} does not take it")
+    if not (np.isfinite(commitment) and commitment >= 0):
+        raise UserError(f"--commitment: must be a finite weight >= 0, got {commitment}")
+
+
+def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
+                 commitment: float | None = None) -> LoadedPlanner:
+    """The planner ``name`` for an episode on the net of ``vm`` (``commitment``: the sampling
+    planners' plan-commitment weight, None for their default)."""
     check_planner(name, checkpoint)
+    check_commitment(name, commitment)
     if name == "acc":
         return LoadedPlanner(name, ACCPlanner(vm))
     if name == "pdm":
@@ -70,9 +87,10 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap) -> Loa
 
         torch.set_num_threads(1)  # one simulation per process: planners parallelise over processes
         ckpt = Path(checkpoint) if checkpoint is not None else shipped_checkpoint()
+        kw = {} if commitment is None else {"commitment": commitment}
         if name == "nmp":
-            planner = nmp_planner_from_checkpoint(ckpt)
+            planner = nmp_planner_from_checkpoint(ckpt, **kw)
         else:
-            planner = planner_from_checkpoint(ckpt, manual=(name == "manual"))
+            planner = planner_from_checkpoint(ckpt, manual=(name == "manual"), **kw)
         return LoadedPlanner(name, planner, planner.preset)
     return LoadedPlanner(name, None)  # sumo

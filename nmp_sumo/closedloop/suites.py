@@ -58,6 +58,7 @@ class Job:
     net: str | None = None  # --net FILE runs: the net (the suite is its stem)
     routes: str | None = None
     steps: int | None = None  # None: the scenario's duration
+    commitment: float | None = None  # sampling planners' plan commitment (None: their default)
 
 
 def job_spec(job: Job):
@@ -90,13 +91,15 @@ def _run_job(job: Job) -> dict:
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)
-    loaded = make_planner(job.planner, job.checkpoint, vm)
+    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment)
     rec = TraceRecorder()
     res = run_closed_loop(spec, job.seed, loaded.planner, steps=job.steps, preset=loaded.preset, on_step=rec)
     ep = res.episode
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
            "terminated": ep.terminated}
+    if job.commitment is not None:
+        out["commitment"] = job.commitment
     if ep.status != "ok":
         out["status"] = "failed"
         return out

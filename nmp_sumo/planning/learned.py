@@ -26,6 +26,7 @@ from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
 from nmp_sumo.geometry import ego_to_world, world_to_ego
 from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import Planner, PlannerInput, PlannedTrajectory
+from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.train import TrainConfig, load_checkpoint, select_channels
 
 
@@ -99,16 +100,23 @@ class ILBaselinePlanner(_Learned):
         return self._world(inp, xy)
 
 
+# [cost / m^2] the Manual-cost planner's plan commitment (its costs: road 0, off road 100, objects
+# 255 per step); 0 = the paper's baseline exactly.
+MANUAL_COMMITMENT = 0.0
+
+
 class ManualCostPlanner(_Learned):
     """Plan w/ Manual Cost (paper section 4.1) on an NMP checkpoint's detections."""
 
     name = "manual"
 
     def __init__(self, model, preset, cfg, num_samples: int = 10_000, seed: int = 0,
-                 cost_cfg: ManualCostConfig = ManualCostConfig()) -> None:
+                 cost_cfg: ManualCostConfig = ManualCostConfig(),
+                 commitment: float = MANUAL_COMMITMENT) -> None:
         super().__init__(model, preset, cfg)
         self.num_samples, self.seed, self.cost_cfg = num_samples, seed, cost_cfg
         self._calls = 0
+        self.commitment = PlanCommitment(commitment)
         self._fast = for_inference(model)  # BN folded, channels-last
         # Only detections at least score_threshold probable become obstacles, so only those enter
         # NMS: greedy NMS suppresses a box only by higher-scored ones, so the obstacles are the
@@ -118,6 +126,7 @@ class ManualCostPlanner(_Learned):
 
     def reset(self) -> None:
         self._calls = 0
+        self.commitment.reset()
 
     def obstacles(self, x: torch.Tensor):
         """The detections (with forecasts) of input ``(1, C, H, W)`` that become obstacles: those
@@ -135,12 +144,15 @@ class ManualCostPlanner(_Learned):
         self._calls += 1
         pl, cost = plan_manual(road, det.boxes, det.scores, inp.ego.speed, inp.ego.curvature,
                                self.preset.grid, self.preset.time, self.num_samples, seed,
-                               self.cost_cfg)
-        return self._world(inp, pl.xy, cost)
+                               self.cost_cfg, extra_cost=self.commitment.for_input(inp, self.preset.time))
+        out = self._world(inp, pl.xy, cost)
+        self.commitment.remember(inp.time, out.t, out.xy)
+        return out
 
 
 def planner_from_checkpoint(path: str | Path, manual: bool = False, num_samples: int = 10_000,
-                            seed: int = 0, device: str | torch.device = "cpu") -> Planner:
+                            seed: int = 0, device: str | torch.device = "cpu",
+                            commitment: float = MANUAL_COMMITMENT) -> Planner:
     """The baseline planner of a checkpoint: an ego-motion or IL run -> its planner; an NMP run
     with ``manual=True`` -> :class:`ManualCostPlanner` on its detections."""
     model, preset, cfg, _ = load_checkpoint(path)
@@ -153,6 +165,6 @@ def planner_from_checkpoint(path: str | Path, manual: bool = False, num_samples:
         if cfg.planning_only:
             raise UserError(f"checkpoint {path}: a planning-only NMP has no detections for Manual cost")
         return ManualCostPlanner(model, preset, cfg, num_samples, seed,
-                                 ManualCostConfig(score_threshold=cfg.det_threshold))
+                                 ManualCostConfig(score_threshold=cfg.det_threshold), commitment)
     raise UserError(f"checkpoint {path}: an NMP checkpoint; pass manual=True for the Manual-cost "
                     "baseline (the NMP planner itself is not a baseline)")

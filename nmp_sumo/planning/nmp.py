@@ -16,9 +16,16 @@ from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
+from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.planning.learned import _Learned
 from nmp_sumo.sampler import plan as sample_and_plan
 from nmp_sumo.train import TrainConfig, load_checkpoint
+
+
+# [cost / m^2] closed-loop plan commitment (:mod:`nmp_sumo.planning.commitment`); 0 = the paper's
+# planner exactly.  Chosen on seeds outside the suites' 0-19: 0 / 0.3 / 1 / 3 on traffic_light 20-25,
+# 0 / 1 on unprotected_left 20-23 (the README gives the figures).
+DEFAULT_COMMITMENT = 1.0
 
 
 class NMPPlanner(_Learned):
@@ -27,7 +34,7 @@ class NMPPlanner(_Learned):
     name = "nmp"
 
     def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig, num_samples: int = 10_000,
-                 seed: int = 0) -> None:
+                 seed: int = 0, commitment: float = DEFAULT_COMMITMENT) -> None:
         super().__init__(model, preset, cfg)
         if cfg.model != "nmp":
             raise UserError(f"nmp planner: the checkpoint holds a {cfg.model!r} model, not NMP")
@@ -35,10 +42,12 @@ class NMPPlanner(_Learned):
             raise UserError("nmp planner: a detection-only checkpoint has no trained cost volume")
         self.num_samples, self.seed = int(num_samples), int(seed)
         self._calls = 0
+        self.commitment = PlanCommitment(commitment)
         self._fast = for_inference(model)  # BN folded, channels-last: 1.6x faster on the CPU
 
     def reset(self) -> None:
         self._calls = 0
+        self.commitment.reset()
 
     def plan(self, inp: PlannerInput) -> PlannedTrajectory:
         self._check(inp)
@@ -48,10 +57,14 @@ class NMPPlanner(_Learned):
         seed = int(np.random.SeedSequence([self.seed, self._calls]).generate_state(1)[0])
         self._calls += 1
         p = sample_and_plan(cost, max(0.0, inp.ego.speed), inp.ego.curvature, self.preset.grid,
-                            self.preset.time, self.num_samples, seed)
-        return self._world(inp, p.xy, cost.cpu().numpy())
+                            self.preset.time, self.num_samples, seed,
+                            extra_cost=self.commitment.for_input(inp, self.preset.time))
+        out = self._world(inp, p.xy, cost.cpu().numpy())
+        self.commitment.remember(inp.time, out.t, out.xy)
+        return out
 
 
-def nmp_planner_from_checkpoint(path: str | Path, num_samples: int = 10_000, seed: int = 0) -> NMPPlanner:
+def nmp_planner_from_checkpoint(path: str | Path, num_samples: int = 10_000, seed: int = 0,
+                                commitment: float = DEFAULT_COMMITMENT) -> NMPPlanner:
     model, preset, cfg, _ = load_checkpoint(path)
-    return NMPPlanner(model, preset, cfg, num_samples, seed)
+    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment)
