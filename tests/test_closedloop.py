@@ -162,6 +162,13 @@ def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(
     assert row["episodes"] == 2 and row["failed"] == 0
     assert summary["sumo"]["priority_yield"]["progress_vs_sumo"] == pytest.approx(1.0)
     assert "| acc |" in (out / "results.md").read_text() and (out / "results.csv").is_file()
+    # a shorter run into the same folder reuses the SUMO reference of seed 3 and keeps seed 4's
+    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "1", "--seed", "3",
+                       "--out", str(out), "--workers", "1", "--steps", "40"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["acc"]["priority_yield"]["episodes"] == 1
+    assert summary["sumo"]["priority_yield"]["episodes"] == 2
+    assert len((out / "episodes" / "sumo" / "priority_yield.jsonl").read_text().splitlines()) == 2
     # one bad job among good ones: it fails alone, with its reason
     res = run_local([Job("acc", None, "priority_yield", 3, steps=20), Job("acc", None, "no_such_scenario", 3)], 2)
     assert res[0]["status"] == "ok"

@@ -274,6 +274,17 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
     by: dict[tuple[str, str], list[dict]] = {}
     for r in results:
         by.setdefault((r["planner"], r["suite"]), []).append(r)
+    for (planner, suite), rs in list(by.items()):
+        if planner == "sumo":
+            # The SUMO driver's reference episodes depend only on (seed, steps) and are reused
+            # across runs into one folder: keep the stored seeds this run did not touch, so a
+            # 10-seed run after a 20-seed one neither drops ten of them nor shrinks the row.
+            seeds = {r["seed"] for r in rs}
+            steps = {r.get("steps") for r in rs}
+            kept = [r for s, r in load_episodes(out_dir, planner, suite).items()
+                    if s not in seeds and r.get("steps") in steps]
+            by[(planner, suite)] = rs = rs + kept
+            results = results + kept
     for (planner, suite), rs in by.items():
         text = "".join(json.dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n"
                        for r in sorted(rs, key=lambda r: r["seed"]))
