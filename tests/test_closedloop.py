@@ -12,7 +12,7 @@ from nmp_sumo.closedloop.drive import main as drive_main
 from nmp_sumo.closedloop.loop import LoopConfig, run_closed_loop
 from nmp_sumo.closedloop.metrics import (ACTIVE_FRONT, STOPPED_EGO, TraceRecorder, classify_collision,
                                          episode_metrics, route_length)
-from nmp_sumo.closedloop.suites import Job, run_local
+from nmp_sumo.closedloop.suites import Job, partial_path, run_local
 from nmp_sumo.hdmap.queries import MapQueries
 from nmp_sumo.hdmap.vector import load_vector_map
 from nmp_sumo.planning.acc import ACCPlanner
@@ -169,6 +169,21 @@ def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(
     assert summary["acc"]["priority_yield"]["episodes"] == 1
     assert summary["sumo"]["priority_yield"]["episodes"] == 2
     assert len((out / "episodes" / "sumo" / "priority_yield.jsonl").read_text().splitlines()) == 2
+    # an interrupted run leaves each finished episode in a partial file; the same command again
+    # reuses those (same seed, steps, checkpoint, commitment) and runs only the rest
+    ep_file = out / "episodes" / "acc" / "priority_yield.jsonl"
+    lines = [json.loads(x) for x in ep_file.read_text().splitlines()]
+    assert [r["seed"] for r in lines] == [3] and not partial_path(out, "acc", "priority_yield").exists()
+    done = dict(lines[0], wall_s=12345.0)  # a marker: only a reused line has it
+    other_steps = dict(lines[0], seed=4, steps=30)  # another command's episode: not reused
+    partial_path(out, "acc", "priority_yield").write_text(
+        json.dumps(done) + "\n" + json.dumps(other_steps) + "\n" + '{"seed": 5, "trunc')
+    ep_file.unlink()
+    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "2", "--seed", "3",
+                       "--out", str(out), "--workers", "2", "--steps", "40"]) == 0
+    lines = {r["seed"]: r for r in map(json.loads, ep_file.read_text().splitlines())}
+    assert sorted(lines) == [3, 4] and lines[3]["wall_s"] == 12345.0 and lines[4]["wall_s"] != 12345.0
+    assert lines[4]["steps"] == 40 and not partial_path(out, "acc", "priority_yield").exists()
     # one bad job among good ones: it fails alone, with its reason
     res = run_local([Job("acc", None, "priority_yield", 3, steps=20), Job("acc", None, "no_such_scenario", 3)], 2)
     assert res[0]["status"] == "ok"

@@ -19,8 +19,9 @@ import sys
 from pathlib import Path
 
 from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_planner
-from nmp_sumo.closedloop.suites import (SUITES, Job, attach_reference, default_workers, load_episodes,
-                                        run_local, run_ray, write_outputs)
+from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_reference, default_workers,
+                                       load_episodes, partial_path, resume_partial, run_local, run_ray,
+                                       write_outputs)
 from nmp_sumo.errors import ArgumentParser as _Parser, UserError
 
 
@@ -110,10 +111,22 @@ def _main(a: argparse.Namespace) -> int:
         print(f"  {r['planner']:8s} {r['suite']:16s} seed {r['seed']:4d}  {tail}", file=sys.stderr, flush=True)
 
     all_jobs = jobs + ref_jobs
+    resumed = resume_partial(out, all_jobs)  # what an interrupted run of this command finished
+    if resumed:
+        print(f"resuming: {len(resumed)} of {len(all_jobs)} episodes finished by an interrupted run "
+              f"into {out}", file=sys.stderr)
+    todo = [j for k, j in enumerate(all_jobs) if k not in resumed]
+
+    def progress_and_keep(r: dict) -> None:
+        append_partial(out, r)
+        progress(r)
+
     if a.ray:
-        results = run_ray(all_jobs, a.ray, progress)
+        fresh = run_ray(todo, a.ray, progress_and_keep)
     else:
-        results = run_local(all_jobs, a.workers or default_workers(), progress)
+        fresh = run_local(todo, a.workers or default_workers(), progress_and_keep)
+    it = iter(fresh)
+    results = [resumed[k] if k in resumed else next(it) for k in range(len(all_jobs))]
     mine, ref = results[:len(jobs)], results[len(jobs):] + reused
     if a.planner == "sumo":
         ref = mine
@@ -121,6 +134,8 @@ def _main(a: argparse.Namespace) -> int:
     if ref is not mine:
         attach_reference(ref, ref)
     summary = write_outputs(out, mine + (ref if a.planner != "sumo" and ref else []))
+    for planner, suite in {(j.planner, j.suite) for j in all_jobs}:
+        partial_path(out, planner, suite).unlink(missing_ok=True)
     if a.video:
         from nmp_sumo.closedloop.video import record_episode
 

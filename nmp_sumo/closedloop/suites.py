@@ -97,9 +97,7 @@ def _run_job(job: Job) -> dict:
     ep = res.episode
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
-           "terminated": ep.terminated}
-    if job.commitment is not None:
-        out["commitment"] = job.commitment
+           "terminated": ep.terminated, "checkpoint": job.checkpoint, "commitment": job.commitment}
     if ep.status != "ok":
         out["status"] = "failed"
         return out
@@ -266,6 +264,46 @@ def _fmt(v) -> str:
     if isinstance(v, float):
         return f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
     return str(v)
+
+
+# --- resuming an interrupted run --------------------------------------------------------------
+
+def partial_path(out_dir: Path, planner: str, suite: str) -> Path:
+    """Where a running ``drive`` appends each finished episode (removed once the run's outputs
+    are written): what an interrupted run leaves for the next identical command to reuse."""
+    return Path(out_dir) / "episodes" / planner / f"{suite}.partial.jsonl"
+
+
+def append_partial(out_dir: Path, r: dict) -> None:
+    """Append episode line ``r`` to its partial file (one short write per line)."""
+    p = partial_path(out_dir, r["planner"], r["suite"])
+    p.parent.mkdir(parents=True, exist_ok=True)
+    with open(p, "a") as f:
+        f.write(json.dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n")
+
+
+def resume_partial(out_dir: Path, jobs: list[Job]) -> dict[int, dict]:
+    """{index into ``jobs``: episode line} of the jobs an interrupted run into ``out_dir``
+    finished: same planner, suite, seed, steps, checkpoint and commitment, status ok."""
+    stored: dict[tuple[str, str], dict[tuple, dict]] = {}
+    done: dict[int, dict] = {}
+    for k, job in enumerate(jobs):
+        key = (job.planner, job.suite)
+        if key not in stored:
+            stored[key] = {}
+            p = partial_path(out_dir, *key)
+            if p.is_file():
+                for line in p.read_text().splitlines():
+                    try:
+                        r = json.loads(line)
+                        stored[key][(int(r["seed"]), r.get("steps"), r.get("checkpoint"),
+                                     r.get("commitment"))] = r
+                    except (ValueError, KeyError, TypeError):
+                        continue  # a line cut short by the interruption
+        r = stored[key].get((job.seed, job.steps, job.checkpoint, job.commitment))
+        if r is not None and r.get("status") == "ok":
+            done[k] = r
+    return done
 
 
 def write_outputs(out_dir: Path, results: list[dict]) -> dict:
