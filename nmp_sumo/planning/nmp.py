@@ -23,9 +23,9 @@ from nmp_sumo.train import TrainConfig, load_checkpoint
 
 
 # [cost / m^2] closed-loop plan commitment (:mod:`nmp_sumo.planning.commitment`); 0 = the paper's
-# planner exactly.  Chosen on seeds outside the suites' 0-19: 0 / 0.3 / 1 / 3 on traffic_light 20-25,
-# 0 / 1 on unprotected_left 20-23 (the README gives the figures).
-DEFAULT_COMMITMENT = 1.0
+# planner exactly, the default: w = 1 halved the time spent on a lane line on calibration seeds
+# but did not raise the driving score over the 20-seed suites (README, closed loop).
+DEFAULT_COMMITMENT = 0.0
 
 
 class NMPPlanner(_Learned):
