@@ -47,14 +47,22 @@ def test_route_path_through_a_signalised_junction_with_a_lane_change():
     assert p.advisory.max() <= p.speed_limit.max() and p.speed_limit.min() < 6.0  # slower in the turns
 
 
-def test_nmp_planner_tiny_random_weights_drives_one_episode():
+@pytest.mark.parametrize("commitment", [0.0, 1.0])
+def test_nmp_planner_tiny_random_weights_drives_one_episode(commitment):
     preset = get_preset("tiny")
     spec = spec_for_scenario("priority_yield", 1)
     vm = load_vector_map(spec.inputs.net)
     renderer = InputRenderer(preset, vm, seed=1)
     torch.manual_seed(0)
-    planner = NMPPlanner(NMP(preset, renderer.channels), preset, TrainConfig(preset="tiny"), num_samples=200)
+    planner = NMPPlanner(NMP(preset, renderer.channels), preset, TrainConfig(preset="tiny"), num_samples=200,
+                         commitment=commitment)
     res = run_closed_loop(spec, 1, planner, LoopConfig(replan_hz=5.0), steps=40, renderer=renderer)
     assert res.episode.status == "ok" and res.episode.steps == 40
     assert len(res.records) == 15  # 5 Hz over the 3 s after 1 s of history
     assert res.planning_failures == 0, [r.reason for r in res.records if r.fallback][:2]
+    # with commitment on, the planner holds the episode's last plan, and a new episode forgets it
+    t = np.asarray(preset.time.plan_times)
+    held = planner.commitment._prev is not None
+    assert held == (commitment > 0)
+    planner.reset()
+    assert planner.commitment.penalty(0.0, t, np.zeros(2), 0.0, np.zeros((1, len(t), 2))) is None
