@@ -204,3 +204,26 @@ def test_operating_point_is_the_threshold_of_highest_f1_by_hand():
     empty = DetectionAccumulator()
     empty.add(np.zeros((0, 5)), np.zeros(0), b, v, p)
     assert empty.operating_point(0.5) is None
+
+
+def test_cost_contrast_is_the_cost_in_the_other_boxes_minus_on_the_free_road():
+    from nmp_sumo.config import get_preset
+    from nmp_sumo.evaluation.openloop import CostContrast
+
+    g = get_preset("cpu").grid
+    times = (0.0, 0.5, 1.0)
+    road = np.zeros((g.H, g.W), bool)
+    road[:, g.W // 2 - 10:g.W // 2 + 10] = True  # an 8 m wide road along x
+    box = np.array([[10.0, 0.0, 4.5, 1.8, 0.0]] * 3)  # one car 10 m ahead at every time
+    cost = np.zeros((3, g.H, g.W), np.float32)
+    cost[:] = -5.0  # the road
+    r0, r1 = int((g.x_max - 12.25) / g.voxel), int((g.x_max - 7.75) / g.voxel)
+    c0, c1 = int((g.y_max - 0.9) / g.voxel), int((g.y_max + 0.9) / g.voxel)
+    cost[1, r0:r1, c0:c1] = 20.0  # expensive where the car is at 0.5 s, not at 1.0 s
+    cc = CostContrast(times)
+    cc.add(cost, box[None], np.ones((1, 3), bool), road, g)
+    cc.add(cost, np.zeros((0, 3, 5)), np.zeros((0, 3), bool), road, g)  # no car: nothing to say
+    res = cc.result()
+    assert res[0.5][2] == 1 and res[0.5][1] == 1.0 and res[0.5][0] > 15.0
+    assert res[1.0] == (0.0, 0.0, 1)
+    assert 0.0 not in res  # t = 0 is where every trajectory is at the ego

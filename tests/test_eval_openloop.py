@@ -43,6 +43,8 @@ def test_eval_writes_every_table_and_figures(ckpts, tmp_path):
                 "Model 5 (full): NMP full"):
         assert row in md, row
     assert "nan" not in md.lower()
+    diag = md.split("### Learned cost at other vehicles (diagnostic)")[1]
+    assert "| NMP full |" in diag.split("###")[0]
     assert "| 0.281 |" in md  # the paper's Ego-motion L2 at 1 s, in the paper column group
     res = json.loads((rep / "results.json").read_text())
     assert res["num_samples"] == 5

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from nmp_sumo.baselines.manual_cost import ManualCostConfig, plan_manual, road_mask
+from nmp_sumo.baselines.manual_cost import ManualCostConfig, fill_boxes, plan_manual, road_mask
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation import report as rp
@@ -50,6 +50,40 @@ from nmp_sumo.train import TrainConfig, check_dataset, in_channels, load_checkpo
 SPLITS = ("train", "val", "test", "all")
 
 
+class CostContrast:
+    """A diagnostic of the learned cost volume (not one of the paper's tables).  At each output
+    time ``t > 0``: the mean cost over the pixels inside the other vehicles' ground-truth boxes at
+    ``t``, minus the mean cost over the free road (road / route pixels outside every box), per
+    sample.  The max-margin loss with its collision penalty should make it positive: a cost
+    volume that charges for being where another vehicle will be."""
+
+    def __init__(self, plan_times) -> None:
+        self.times = tuple(float(t) for t in plan_times)
+        self.diffs: dict[float, list[float]] = {t: [] for t in self.times[1:]}
+
+    def add(self, cost: np.ndarray, boxes: np.ndarray, valid: np.ndarray, road: np.ndarray,
+            grid) -> None:
+        """``cost (T, H, W)``, ``boxes (K, T, 5)`` / ``valid (K, T)`` (ego frame), ``road (H, W)``."""
+        for k, t in enumerate(self.times):
+            if k == 0 or len(boxes) == 0:
+                continue
+            b = np.asarray(boxes)[np.asarray(valid)[:, k], k]
+            if len(b) == 0:
+                continue
+            occ = fill_boxes(np.zeros(road.shape, bool), b, grid)
+            free = road & ~occ
+            if occ.any() and free.any():
+                self.diffs[t].append(float(cost[k][occ].mean() - cost[k][free].mean()))
+
+    def result(self) -> dict[float, tuple[float | None, float | None, int]]:
+        """{t: (mean difference, share of samples where it is > 0, samples)}."""
+        out = {}
+        for t, d in self.diffs.items():
+            a = np.asarray(d, np.float64)
+            out[t] = (float(a.mean()) if len(a) else None, float((a > 0).mean()) if len(a) else None, len(a))
+        return out
+
+
 @dataclass
 class Method:
     """One row of the tables: a model (or rule) and its accumulators."""
@@ -65,6 +99,7 @@ class Method:
     forecast: ForecastAccumulator | None = None
     ablation: str | None = None  # Table 2's row for NMP checkpoints
     failures: int = 0  # plans that raised (ACC) and were replaced by a brake-to-stop
+    cost_contrast: CostContrast | None = None  # NMP models with a cost volume
 
     @property
     def plans(self) -> bool:
@@ -134,7 +169,8 @@ def load_methods(paths: list[str], labels: list[str], ds: SampleDataset, acc: bo
             m = Method(label, "nmp", "Ours-NMP" if ab.startswith("Model 5") else None,
                        PlanningAccumulator(times), model, preset, cfg,
                        DetectionAccumulator(),
-                       ForecastAccumulator(len(times), score_threshold=cfg.det_threshold), ab)
+                       ForecastAccumulator(len(times), score_threshold=cfg.det_threshold), ab,
+                       cost_contrast=None if cfg.detection_only else CostContrast(times))
         else:
             m = Method(label, cfg.model, names[cfg.model],
                        PlanningAccumulator(times), model, preset, cfg)
@@ -286,6 +322,8 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                 if m.kind == "nmp":
                     xy = plan(cost[j], s.init_speed, s.init_curvature, g, tc, cfg.plan_samples,
                               plan_seed(cfg.seed, i)).xy
+                    m.cost_contrast.add(cost[j].numpy(), s.gt_boxes, s.gt_valid,
+                                        road_mask(s.inputs[s.inputs.shape[0] - ds.map_channels:]), g)
                 elif m.kind in ("ego-motion", "il"):
                     xy = pred[j]
                 elif m.kind == "manual":
@@ -346,6 +384,19 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
     for name, t in tables:
         md.append(t.markdown())
         (out / f"{name}.csv").write_text(t.csv())
+    contrast = [(m, m.cost_contrast.result()) for m in methods if m.cost_contrast is not None]
+    if contrast:
+        ts = [t for t in contrast[0][1] if t in (1.0, 2.0, 3.0)]
+        md += ["### Learned cost at other vehicles (diagnostic)", "",
+               "Mean cost inside the other vehicles' ground-truth boxes at t minus the mean cost on the "
+               "free road around them, per sample; positive = the cost volume charges for being where "
+               "another vehicle will be. In brackets: the share of samples where it is positive.", "",
+               "| model | " + " | ".join(f"{t:g} s" for t in ts) + " | samples |",
+               "|---|" + "---:|" * (len(ts) + 1)]
+        for m, r in contrast:
+            cells = [("—" if r[t][0] is None else f"{r[t][0]:+.2f} ({100 * r[t][1]:.0f} %)") for t in ts]
+            md.append(f"| {m.name} | " + " | ".join(cells) + f" | {r[ts[-1]][2] if ts else 0} |")
+        md.append("")
     # the best-F1 threshold of each perceiving NMP (matching every detection: computed once)
     op_of = {id(m): m.detection.operating_point(0.5) for m in methods if m.kind == "nmp" and m.perceives}
     ops = [(m, op_of[id(m)]) for m in methods if id(m) in op_of]
