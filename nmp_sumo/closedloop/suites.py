@@ -274,12 +274,32 @@ def partial_path(out_dir: Path, planner: str, suite: str) -> Path:
     return Path(out_dir) / "episodes" / planner / f"{suite}.partial.jsonl"
 
 
+def _episode_line(r: dict) -> str:
+    """One episode as the line stored in ``episodes/`` (tracebacks stay out of the files)."""
+    return json.dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n"
+
+
+def _read_episode_lines(path: Path) -> list[dict]:
+    """The episode lines of ``path`` (none when it does not exist); a line cut short by an
+    interruption, or not an episode, is skipped."""
+    out: list[dict] = []
+    if path.is_file():
+        for line in path.read_text().splitlines():
+            try:
+                r = json.loads(line)
+                int(r["seed"])
+            except (ValueError, KeyError, TypeError):
+                continue
+            out.append(r)
+    return out
+
+
 def append_partial(out_dir: Path, r: dict) -> None:
     """Append episode line ``r`` to its partial file (one short write per line)."""
     p = partial_path(out_dir, r["planner"], r["suite"])
     p.parent.mkdir(parents=True, exist_ok=True)
     with open(p, "a") as f:
-        f.write(json.dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n")
+        f.write(_episode_line(r))
 
 
 def resume_partial(out_dir: Path, jobs: list[Job]) -> dict[int, dict]:
@@ -290,16 +310,8 @@ def resume_partial(out_dir: Path, jobs: list[Job]) -> dict[int, dict]:
     for k, job in enumerate(jobs):
         key = (job.planner, job.suite)
         if key not in stored:
-            stored[key] = {}
-            p = partial_path(out_dir, *key)
-            if p.is_file():
-                for line in p.read_text().splitlines():
-                    try:
-                        r = json.loads(line)
-                        stored[key][(int(r["seed"]), r.get("steps"), r.get("checkpoint"),
-                                     r.get("commitment"))] = r
-                    except (ValueError, KeyError, TypeError):
-                        continue  # a line cut short by the interruption
+            stored[key] = {(int(r["seed"]), r.get("steps"), r.get("checkpoint"), r.get("commitment")): r
+                           for r in _read_episode_lines(partial_path(out_dir, *key))}
         r = stored[key].get((job.seed, job.steps, job.checkpoint, job.commitment))
         if r is not None and r.get("status") == "ok":
             done[k] = r
@@ -324,8 +336,7 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
             by[(planner, suite)] = rs = rs + kept
             results = results + kept
     for (planner, suite), rs in by.items():
-        text = "".join(json.dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n"
-                       for r in sorted(rs, key=lambda r: r["seed"]))
+        text = "".join(_episode_line(r) for r in sorted(rs, key=lambda r: r["seed"]))
         _write_text(out_dir / "episodes" / planner / f"{suite}.jsonl", text)
     summary = merge_summary(out_dir / "summary.json", aggregate(results))
     _write_text(out_dir / "summary.json", json.dumps(summary, indent=1, sort_keys=True) + "\n")
@@ -337,16 +348,8 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
 
 def load_episodes(out_dir: Path, planner: str, suite: str) -> dict[int, dict]:
     """{seed: episode line} of an earlier run in ``out_dir`` (empty when there is none)."""
-    p = Path(out_dir) / "episodes" / planner / f"{suite}.jsonl"
-    out: dict[int, dict] = {}
-    if p.is_file():
-        for line in p.read_text().splitlines():
-            try:
-                r = json.loads(line)
-                out[int(r["seed"])] = r
-            except (ValueError, KeyError):
-                continue
-    return out
+    path = Path(out_dir) / "episodes" / planner / f"{suite}.jsonl"
+    return {int(r["seed"]): r for r in _read_episode_lines(path)}
 
 
 def _write_text(path: Path, text: str) -> None:

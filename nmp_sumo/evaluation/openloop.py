@@ -297,6 +297,9 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
         idx = list(range(start, min(n, start + cfg.batch_size)))
         samples = [ds[i] for i in idx]
         batch = collate(list(zip(idx, samples))).to(device)
+        # the route / drivable area of each sample, for Manual cost and the cost diagnostic
+        roads = ([road_mask(s.inputs[s.inputs.shape[0] - ds.map_channels:]) for s in samples]
+                 if any(m.kind in ("nmp", "manual") and m.plans for m in methods) else None)
         dets_of: dict[int, list] = {}
         for mi, m in enumerate(methods):
             if m.kind in ("nmp", "ego-motion", "il"):
@@ -322,14 +325,12 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                 if m.kind == "nmp":
                     xy = plan(cost[j], s.init_speed, s.init_curvature, g, tc, cfg.plan_samples,
                               plan_seed(cfg.seed, i)).xy
-                    m.cost_contrast.add(cost[j].numpy(), s.gt_boxes, s.gt_valid,
-                                        road_mask(s.inputs[s.inputs.shape[0] - ds.map_channels:]), g)
+                    m.cost_contrast.add(cost[j].numpy(), s.gt_boxes, s.gt_valid, roads[j], g)
                 elif m.kind in ("ego-motion", "il"):
                     xy = pred[j]
                 elif m.kind == "manual":
                     d = dets_of[id(m.model)][j]
-                    road = road_mask(s.inputs[s.inputs.shape[0] - ds.map_channels:])
-                    xy = plan_manual(road, d.boxes, d.scores, s.init_speed, s.init_curvature, g, tc,
+                    xy = plan_manual(roads[j], d.boxes, d.scores, s.init_speed, s.init_curvature, g, tc,
                                      cfg.plan_samples, plan_seed(cfg.seed, i),
                                      ManualCostConfig(score_threshold=m.cfg.det_threshold))[0].xy
                 else:
