@@ -20,6 +20,17 @@ with probability ``p_random_init`` a negative ignores the ego's initial speed (a
 vehicle's ground-truth box at ``t`` (here), plus whatever a caller's :data:`ViolationFn` returns
 (red stop line, solid yellow line, off-road: the map module).
 
+``violation_weight`` (default 0: the paper's loss exactly) adds a term that is not in the paper,
+the *located violation* term, per sample
+
+    violation_weight * mean_{i violating}  sum_{t: negative i violates at t} [ c_hat^t - c_i^t + gamma ]_+
+
+over the negatives that violate at some ``t >= 1`` (0 for a sample without one).  The paper's
+``max_i`` trains the cost at the single worst negative only, and with ``d_i^t`` in metres that is
+nearly always a far-off, rule-abiding one, so the cost at other vehicles' future positions gets
+almost no gradient; this term charges every violating waypoint, where the violation happens, by
+at least ``gamma`` over the demonstration.
+
 Every loss is a per-sample value averaged over the batch, so that DDP's gradient averaging over
 equal shards gives exactly the single-process gradient of the same global batch.
 """
@@ -64,11 +75,13 @@ class LossConfig:
     gamma: float = 10.0  # traffic-rule violation cost (same units as the cost volume)
     use_gamma: bool = True  # False: the "no penalty" ablation
     collision_margin: float = 0.0  # [m] SAT margin of the collision violation
+    violation_weight: float = 0.0  # weight of the located violation term (not in the paper; 0 = off)
 
     def __post_init__(self) -> None:
         if len(self.reg_weights) != 6:
             raise ValueError(f"reg_weights: needs 6 values, got {len(self.reg_weights)}")
-        for name in ("alpha", "cls_weight", "beta", "neg_ratio", "gamma", "random_init_speed"):
+        for name in ("alpha", "cls_weight", "beta", "neg_ratio", "gamma", "random_init_speed",
+                     "violation_weight"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
         if self.cls_loss not in ("ohem", "focal"):
@@ -171,6 +184,20 @@ def max_margin_loss(gt_cost: torch.Tensor, neg_cost: torch.Tensor, dist: torch.T
     return margin.sum(-1).max(-1).values
 
 
+def located_violation_loss(gt_cost: torch.Tensor, neg_cost: torch.Tensor,
+                           violation: torch.Tensor, gamma: float) -> torch.Tensor:
+    """The located violation term per sample (module docstring), without its weight.
+
+    gt_cost ``(B, T)``, neg_cost ``(B, N, T)``, violation ``(B, N, T)`` bool -> ``(B,)``;
+    timestep 0 is left out as in :func:`max_margin_loss`.
+    """
+    v = violation[..., 1:].to(neg_cost.dtype)
+    hinge = F.relu(gt_cost[:, None, 1:] - neg_cost[..., 1:] + gamma) * v
+    per_neg = hinge.sum(-1)  # (B, N)
+    has = (v.sum(-1) > 0).to(neg_cost.dtype)
+    return (per_neg * has).sum(-1) / has.sum(-1).clamp(min=1)
+
+
 def collision_violations(xy: np.ndarray, heading: np.ndarray, ego_size, boxes: np.ndarray,
                          valid: np.ndarray, margin: float = 0.0) -> np.ndarray:
     """``(N, T)`` bool: the ego box at ``xy (N, T, 2)``, ``heading (N, T)`` overlaps one of the
@@ -222,7 +249,11 @@ def planning_loss(cost: torch.Tensor, demo: torch.Tensor, neg: Negatives, grid: 
     neg_c = waypoint_costs(cost, nxy, grid)  # (B, N, T)
     dist = torch.linalg.vector_norm(nxy - demo[:, None].to(nxy.dtype), dim=-1)
     gamma = cfg.gamma if cfg.use_gamma else 0.0
-    return max_margin_loss(gt_c, neg_c, dist, neg.violation.to(cost.device), gamma)
+    viol = neg.violation.to(cost.device)
+    loss = max_margin_loss(gt_c, neg_c, dist, viol, gamma)
+    if cfg.violation_weight > 0:
+        loss = loss + cfg.violation_weight * located_violation_loss(gt_c, neg_c, viol, gamma)
+    return loss
 
 
 def total_loss(out: NMPOutput, batch: Batch, targets: tuple[torch.Tensor, ...] | None,

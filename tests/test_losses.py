@@ -6,7 +6,7 @@ import torch
 
 from nmp_sumo.config import GridConfig, get_preset
 from nmp_sumo.losses import LossConfig, Negatives, classification_loss, collision_violations, \
-    max_margin_loss, planning_loss, regression_loss, sample_negatives
+    located_violation_loss, max_margin_loss, planning_loss, regression_loss, sample_negatives
 from nmp_sumo.sample import SyntheticDataset, collate
 
 
@@ -44,6 +44,42 @@ def test_planning_loss_indexes_the_cost_volume():
     assert planning_loss(cost, demo, neg, g, LossConfig()).item() == 0.0
     cost[0, 1, 1, 2] = 0.0
     assert planning_loss(cost, demo, neg, g, LossConfig()).item() == pytest.approx(np.sqrt(5))
+
+
+def test_located_violation_term_charges_each_violating_waypoint_by_gamma():
+    gt = torch.tensor([[0.0, 1.0, 1.0], [0.0, 0.0, 0.0]])
+    neg = torch.tensor([[[0.0, 4.0, 20.0], [0.0, 0.0, 3.0], [0.0, 0.0, 0.0]],
+                        [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]])
+    viol = torch.zeros(2, 3, 3, dtype=torch.bool)
+    viol[0, 0, 1:] = True  # negative 0: [1 - 4 + 5]_+ + [1 - 20 + 5]_+ = 2 + 0
+    viol[0, 1, 2] = True  # negative 1: [1 - 3 + 5]_+ = 3; negative 2 abides: left out of the mean
+    viol[1, :, 0] = True  # sample 1 violates only at t = 0, which takes no part -> 0
+    got = located_violation_loss(gt, neg, viol, 5.0)
+    assert got.tolist() == pytest.approx([(2.0 + 3.0) / 2, 0.0])
+
+
+def test_the_located_violation_term_pushes_up_the_cost_where_the_negative_collides():
+    """The paper's max picks the far, rule-abiding negative; only the located term reaches the
+    cell where the other negative collides, and violation_weight = 0 is the paper's loss."""
+    g = GridConfig(x_min=-4.0, x_max=4.0, y_min=-4.0, y_max=4.0, voxel=1.0)
+    demo = torch.tensor([[[0.0, 0.0], [0.5, 0.5]]])
+    xy = torch.tensor([[[[0.0, 0.0], [3.5, 3.5]],  # far away, abides: d = 4.24 dominates the max
+                        [[0.0, 0.0], [1.5, 0.5]]]])  # 1 m off, collides at t = 1
+    viol = torch.zeros(1, 2, 2, dtype=torch.bool)
+    viol[0, 1, 1] = True
+    neg = Negatives(xy=xy, heading=torch.zeros(1, 2, 2), violation=viol)
+    cells = {}
+    for w in (0.0, 1.0):
+        cost = torch.zeros(1, 2, 8, 8, requires_grad=True)
+        cfg = LossConfig(gamma=2.0, violation_weight=w)
+        planning_loss(cost, demo, neg, g, cfg).backward()
+        cells[w] = cost.grad[0, 1]
+    # the colliding waypoint (1.5, 0.5) is cell (row 2, col 3) (rows run along -x, columns along
+    # -y); its cost only moves with the term
+    assert cells[0.0][2, 3].item() == 0.0
+    assert cells[1.0][2, 3].item() == pytest.approx(-1.0)
+    assert cells[1.0][0, 0].item() == cells[0.0][0, 0].item() == pytest.approx(-1.0)
+    assert cells[1.0][3, 3].item() == pytest.approx(2.0)  # the demo: pulled down by both terms
 
 
 def test_perfect_regression_is_zero_and_one_unit_error_is_hand_computed():
