@@ -36,6 +36,21 @@ def test_shipped_checkpoint_verifies_and_drives_one_episode():
     assert res.planning_failures < len(res.records)
 
 
+def test_the_shipped_provenance_describes_the_shipped_file():
+    """nmp_cpu.json is the README's record of how the checkpoint was made: its checksum,
+    operating point and step count are those of the file that ships."""
+    from nmp_sumo.shipped import DATA, shipped_checkpoint
+    from nmp_sumo.train import load_checkpoint
+
+    prov = json.loads((DATA / "nmp_cpu.json").read_text())
+    assert prov["sha256"] == (DATA / "nmp_cpu.pt.sha256").read_text().split()[0]
+    _, _, cfg, step = load_checkpoint(shipped_checkpoint())
+    assert cfg.det_threshold == pytest.approx(prov["det_threshold"]["value"])
+    assert step == prov["stages"][-1]["steps"]  # a fine-tune counts its own steps
+    assert prov["total_steps"] == sum(st["steps"] for st in prov["stages"])
+    assert f"--out {prov['stages'][-1]['out']} " in prov["stages"][-1]["command"] + " "
+
+
 def test_modified_shipped_checkpoint_is_a_clear_error(tmp_path, monkeypatch):
     import nmp_sumo.shipped as shipped
 
