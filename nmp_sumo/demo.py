@@ -92,9 +92,12 @@ def main(argv: list[str] | None = None) -> int:
     targs = ["train", "--data", str(data), "--preset", "cpu", "--out", str(run), "--steps", str(steps),
              "--set", "val_every=0", "--set", f"ckpt_every={steps}", "--set", "warmup_steps=0"]
     if not a.from_scratch:
-        # the shipped model's own recipe (README, *Reproducing the trained models*)
-        targs += ["--set", f"init_from={shipped_checkpoint()}", "--set", "lr=2e-4",
-                  "--set", "loss.cls_loss=focal", "--set", "loss.violation_weight=1"]
+        # fine-tune with the losses the shipped model was trained with (its stored config)
+        shipped = shipped_checkpoint()
+        recipe = train.load_checkpoint(shipped)[2].loss
+        targs += ["--set", f"init_from={shipped}", "--set", "lr=2e-4",
+                  "--set", f"loss.cls_loss={recipe.cls_loss}",
+                  "--set", f"loss.violation_weight={recipe.violation_weight}"]
     _run("train" if a.from_scratch else "fine-tune", train.main, targs)
     ckpt = run / "last.pt"
     drive_out = out / "closed_loop"
