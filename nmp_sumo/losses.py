@@ -192,10 +192,9 @@ def located_violation_loss(gt_cost: torch.Tensor, neg_cost: torch.Tensor,
     timestep 0 is left out as in :func:`max_margin_loss`.
     """
     v = violation[..., 1:].to(neg_cost.dtype)
-    hinge = F.relu(gt_cost[:, None, 1:] - neg_cost[..., 1:] + gamma) * v
-    per_neg = hinge.sum(-1)  # (B, N)
-    has = (v.sum(-1) > 0).to(neg_cost.dtype)
-    return (per_neg * has).sum(-1) / has.sum(-1).clamp(min=1)
+    hinge = F.relu(gt_cost[:, None, 1:] - neg_cost[..., 1:] + gamma) * v  # 0 where none
+    violating = (v.sum(-1) > 0).sum(-1).to(neg_cost.dtype)  # (B,) negatives that violate
+    return hinge.sum((1, 2)) / violating.clamp(min=1)
 
 
 def collision_violations(xy: np.ndarray, heading: np.ndarray, ego_size, boxes: np.ndarray,

@@ -64,10 +64,11 @@ class CostContrast:
     def add(self, cost: np.ndarray, boxes: np.ndarray, valid: np.ndarray, road: np.ndarray,
             grid) -> None:
         """``cost (T, H, W)``, ``boxes (K, T, 5)`` / ``valid (K, T)`` (ego frame), ``road (H, W)``."""
-        for k, t in enumerate(self.times):
-            if k == 0 or len(boxes) == 0:
-                continue
-            b = np.asarray(boxes)[np.asarray(valid)[:, k], k]
+        boxes, valid = np.asarray(boxes), np.asarray(valid)
+        if len(boxes) == 0:
+            return
+        for k, t in enumerate(self.times[1:], start=1):
+            b = boxes[valid[:, k], k]
             if len(b) == 0:
                 continue
             occ = fill_boxes(np.zeros(road.shape, bool), b, grid)
