@@ -93,6 +93,8 @@ def test_unknown_set_key_is_named():
         apply_overrides(TrainConfig(), ["lrr=1"])
     with pytest.raises(UserError, match="loss.gamm"):
         apply_overrides(TrainConfig(), ["loss.gamm=1"])
+    with pytest.raises(UserError, match="violation_weight: must be >= 0, got -1"):
+        apply_overrides(TrainConfig(), ["loss.violation_weight=-1"])
     cfg = apply_overrides(TrainConfig(), ["loss.use_gamma=false", "input_sweeps=5", "lr=3e-4"])
     assert cfg.loss.use_gamma is False and cfg.input_sweeps == 5 and cfg.lr == 3e-4
 
