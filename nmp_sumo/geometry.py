@@ -140,33 +140,41 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, margin: float = 0.0) -> np.ndarr
 
 
 @njit(cache=True)
-def _sat_pair(b, i, j, margin):
-    """Scalar separating-axis test of boxes i and j of ``b (N, 5)`` (same rule as boxes_overlap)."""
+def sat_boxes(ax, ay, al, aw, ah, bx, by, bl, bw, bh, margin):
+    """Scalar separating-axis test of box a ``(x, y, length, width, heading)`` against box b
+    (same rule as :func:`boxes_overlap`: they overlap by more than ``margin``); compiled."""
     ci = np.empty((4, 2))
     cj = np.empty((4, 2))
-    for k, bx in enumerate((i, j)):
-        c, s = np.cos(b[bx, 4]), np.sin(b[bx, 4])
-        hl, hw = 0.5 * b[bx, 2], 0.5 * b[bx, 3]
+    for k in range(2):
+        x, y, hl, hw, h = (ax, ay, 0.5 * al, 0.5 * aw, ah) if k == 0 else (bx, by, 0.5 * bl, 0.5 * bw, bh)
+        c, s = np.cos(h), np.sin(h)
         out = ci if k == 0 else cj
         for m in range(4):
             lx = hl if (m == 0 or m == 3) else -hl
             ly = hw if (m == 0 or m == 1) else -hw
-            out[m, 0] = b[bx, 0] + c * lx - s * ly
-            out[m, 1] = b[bx, 1] + s * lx + c * ly
+            out[m, 0] = x + c * lx - s * ly
+            out[m, 1] = y + s * lx + c * ly
     for k in range(4):
-        bx = i if k < 2 else j
-        c, s = np.cos(b[bx, 4]), np.sin(b[bx, 4])
-        ax, ay = (c, s) if k % 2 == 0 else (-s, c)
+        h = ah if k < 2 else bh
+        c, s = np.cos(h), np.sin(h)
+        ux, uy = (c, s) if k % 2 == 0 else (-s, c)
         amin = bmin = np.inf
         amax = bmax = -np.inf
         for m in range(4):
-            pa = ci[m, 0] * ax + ci[m, 1] * ay
-            pb = cj[m, 0] * ax + cj[m, 1] * ay
+            pa = ci[m, 0] * ux + ci[m, 1] * uy
+            pb = cj[m, 0] * ux + cj[m, 1] * uy
             amin, amax = min(amin, pa), max(amax, pa)
             bmin, bmax = min(bmin, pb), max(bmax, pb)
         if amax - margin <= bmin or bmax - margin <= amin:
             return False
     return True
+
+
+@njit(cache=True)
+def _sat_pair(b, i, j, margin):
+    """Scalar separating-axis test of boxes i and j of ``b (N, 5)`` (same rule as boxes_overlap)."""
+    return sat_boxes(b[i, 0], b[i, 1], b[i, 2], b[i, 3], b[i, 4],
+                     b[j, 0], b[j, 1], b[j, 2], b[j, 3], b[j, 4], margin)
 
 
 @njit(cache=True)
