@@ -274,11 +274,12 @@ class Plan:
 def plan(cost: torch.Tensor, init_speed: float, init_curvature: float, grid: GridConfig,
          time: TimeConfig, num_samples: int = 10_000, seed: int = 0,
          cfg: SamplerConfig = SamplerConfig(),
-         extra_cost: Callable[[np.ndarray], np.ndarray | None] | None = None) -> Plan:
+         extra_cost: Callable[[Trajectories], np.ndarray | None] | None = None) -> Plan:
     """Sample ``num_samples`` candidates from the ego state, score them in ``cost`` ``(T, H, W)``,
-    return the cheapest (Eq. (1)).  ``extra_cost``, given the candidates' ego-frame waypoints
-    ``(N, T, 2)``, adds a term to each score before the argmin (closed-loop commitment,
-    :mod:`nmp_sumo.planning.commitment`); ``Plan.cost`` stays the cost volume's sum."""
+    return the cheapest (Eq. (1)).  ``extra_cost``, given the candidates (:class:`Trajectories`,
+    ego frame), adds a term to each score before the argmin (closed loop: plan commitment,
+    :mod:`nmp_sumo.planning.commitment`, and the collision guard, :mod:`nmp_sumo.planning.guard`);
+    ``Plan.cost`` stays the cost volume's sum."""
     if cost.dim() != 3 or cost.shape[0] != time.num_plan_steps:
         raise ValueError(f"cost: expected (T={time.num_plan_steps}, H, W), got {tuple(cost.shape)}")
     cands = sample_trajectories(num_samples, max(0.0, float(init_speed)), float(init_curvature),
@@ -286,7 +287,7 @@ def plan(cost: torch.Tensor, init_speed: float, init_curvature: float, grid: Gri
     c = cost.detach().to("cpu", torch.float32).contiguous().numpy()
     s = _score_kernel(c, np.ascontiguousarray(cands.xy, np.float32), float(grid.x_max),
                       float(grid.y_max), float(grid.voxel))
-    extra = extra_cost(cands.xy) if extra_cost is not None else None
+    extra = extra_cost(cands) if extra_cost is not None else None
     i = int(np.argmin(s if extra is None else s + extra))
     return Plan(xy=cands.xy[i], heading=cands.heading[i], speed=cands.speed[i], index=i,
                 cost=float(s[i]), candidates=cands)

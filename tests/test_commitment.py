@@ -68,7 +68,7 @@ def test_commitment_breaks_the_tie_between_two_lanes_but_not_a_clear_preference(
     def argmin_end_y(cost, weight: float, seed: int) -> float:
         c = PlanCommitment(weight)
         c.remember(-0.1, times, prev - np.array([1.0, 0.0]))  # made 0.1 s ago, 1 m back
-        extra = lambda xy: c.penalty(0.0, times, np.zeros(2), 0.0, xy)  # noqa: E731
+        extra = lambda cands: c.penalty(0.0, times, np.zeros(2), 0.0, cands.xy)  # noqa: E731
         return float(plan(cost, 10.0, 0.0, p.grid, p.time, 4000, seed, extra_cost=extra).xy[-1, 1])
 
     tie = _two_lanes(p, 10.0, 10.0)

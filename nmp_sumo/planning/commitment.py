@@ -76,7 +76,7 @@ class PlanCommitment:
         (``time_cfg``: the preset's :class:`~nmp_sumo.config.TimeConfig`)."""
         rel_t = np.asarray(time_cfg.plan_times, np.float64)
         ego_xy = np.array([inp.ego.x, inp.ego.y], np.float64)
-        return lambda cand_xy: self.penalty(inp.time, rel_t, ego_xy, inp.ego.heading, cand_xy)
+        return lambda cands: self.penalty(inp.time, rel_t, ego_xy, inp.ego.heading, cands.xy)
 
     def penalty(self, now: float, rel_t: np.ndarray, ego_xy: np.ndarray, ego_heading: float,
                 candidates_ego: np.ndarray) -> np.ndarray | None:
