@@ -18,13 +18,13 @@ in which case it is ignored (neither).  AP is the area under the precision envel
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import torch
 
 from nmp_sumo.anchors import decode, iou_matrix, make_anchors
 from nmp_sumo.config import GridConfig
-from nmp_sumo.losses import flatten_outputs
 from nmp_sumo.model import NMPOutput
 
 MAP_IOUS = (0.5, 0.6, 0.7, 0.8, 0.9)  # Table 4's thresholds
@@ -77,14 +77,21 @@ def nms(boxes: np.ndarray, scores: np.ndarray, iou: float) -> np.ndarray:
     return np.asarray(keep, np.int64)
 
 
+@lru_cache(maxsize=8)
+def _flat_anchors(grid: GridConfig) -> np.ndarray:
+    return make_anchors(grid).reshape(-1, 5)
+
+
 def decode_detections(out: NMPOutput, grid: GridConfig,
                       cfg: DetectionConfig = DetectionConfig()) -> list[Detections]:
-    """The ``B`` samples' detections with forecasts from the network's output."""
-    anchors = make_anchors(grid).reshape(-1, 5)
-    logits, reg = flatten_outputs(out)
+    """The ``B`` samples' detections with forecasts from the network's output.
+
+    Only the regression of the anchors above ``score_threshold`` is read (gathered from the
+    network's layout), so a closed-loop planner pays for its candidates, not for every anchor."""
+    anchors = _flat_anchors(grid)
+    bsz, a, t, _, h, w = out.reg.shape
+    logits = out.cls_logits.permute(0, 2, 3, 1).reshape(bsz, h * w * a)  # the (h, w, A) order
     prob = torch.sigmoid(logits.float()).detach().cpu().numpy()
-    reg = reg.float().detach().cpu().numpy()
-    t = reg.shape[2]
     res = []
     for b in range(len(prob)):
         cand = np.nonzero(prob[b] >= cfg.score_threshold)[0]
@@ -92,7 +99,11 @@ def decode_detections(out: NMPOutput, grid: GridConfig,
         if len(cand) == 0:
             res.append(Detections(np.zeros((0, t, 5)), np.zeros(0)))
             continue
-        boxes = decode(np.repeat(anchors[cand][:, None], t, 1), reg[b, cand].astype(np.float64))
+        cell, ai = np.divmod(cand, a)
+        yy, xx = np.divmod(cell, w)
+        idx = [torch.from_numpy(v).to(out.reg.device) for v in (ai, yy, xx)]
+        reg = out.reg[b][idx[0], :, :, idx[1], idx[2]].float().detach().cpu().numpy()  # (K, T, 6)
+        boxes = decode(np.repeat(anchors[cand][:, None], t, 1), reg.astype(np.float64))
         keep = nms(boxes[:, 0], prob[b, cand], cfg.nms_iou)[:cfg.max_detections]
         res.append(Detections(boxes[keep], prob[b, cand][keep].astype(np.float64)))
     return res
