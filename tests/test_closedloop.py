@@ -148,6 +148,11 @@ def test_drive_cli_errors_are_one_line(tmp_path, capsys):
     assert drive_main(["--planner", "nmp", "--commitment", "-0.5", "--scenario", "traffic_light",
                        "--episodes", "1", "--seed", "0", "--out", str(tmp_path)]) == 2
     assert "got -0.5" in capsys.readouterr().err
+    # the collision guard is nmp's alone
+    assert drive_main(["--planner", "pdm", "--no-guard", "--scenario", "traffic_light", "--episodes", "1",
+                       "--seed", "0", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "--no-guard" in err and "only the nmp planner" in err and err.count("\n") == 1
 
 
 def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(tmp_path):

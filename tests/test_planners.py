@@ -12,6 +12,7 @@ from nmp_sumo.config import get_preset
 from nmp_sumo.hdmap.vector import load_vector_map
 from nmp_sumo.model import NMP
 from nmp_sumo.nets import get_net
+from nmp_sumo.planning.guard import GuardConfig
 from nmp_sumo.planning.nmp import NMPPlanner
 from nmp_sumo.planning.route import route_path
 from nmp_sumo.scenarios import spec_for_scenario
@@ -47,19 +48,24 @@ def test_route_path_through_a_signalised_junction_with_a_lane_change():
     assert p.advisory.max() <= p.speed_limit.max() and p.speed_limit.min() < 6.0  # slower in the turns
 
 
-@pytest.mark.parametrize("commitment", [0.0, 1.0])
-def test_nmp_planner_tiny_random_weights_drives_one_episode(commitment):
+@pytest.mark.parametrize("commitment,guard", [(0.0, False), (1.0, True)])
+def test_nmp_planner_tiny_random_weights_drives_one_episode(commitment, guard):
     preset = get_preset("tiny")
     spec = spec_for_scenario("priority_yield", 1)
     vm = load_vector_map(spec.inputs.net)
     renderer = InputRenderer(preset, vm, seed=1)
     torch.manual_seed(0)
-    planner = NMPPlanner(NMP(preset, renderer.channels), preset, TrainConfig(preset="tiny"), num_samples=200,
-                         commitment=commitment)
+    model = NMP(preset, renderer.channels)
+    if guard:  # every anchor a confident detection: the guard has random boxes to keep clear of
+        with torch.no_grad():
+            model.cls_head[-1].bias.fill_(3.0)
+    planner = NMPPlanner(model, preset, TrainConfig(preset="tiny"), num_samples=200,
+                         commitment=commitment, guard=GuardConfig() if guard else None)
     res = run_closed_loop(spec, 1, planner, LoopConfig(replan_hz=5.0), steps=40, renderer=renderer)
     assert res.episode.status == "ok" and res.episode.steps == 40
     assert len(res.records) == 15  # 5 Hz over the 3 s after 1 s of history
     assert res.planning_failures == 0, [r.reason for r in res.records if r.fallback][:2]
+    assert (planner.last_obstacles > 0) == guard  # the guard saw the boxes (none when off)
     # with commitment on, the planner holds the episode's last plan, and a new episode forgets it
     t = np.asarray(preset.time.plan_times)
     held = planner.commitment._prev is not None

@@ -18,7 +18,7 @@ import json
 import sys
 from pathlib import Path
 
-from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_planner
+from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_guard, check_planner
 from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_reference, default_workers,
                                        load_episodes, partial_path, resume_partial, run_local, run_ray,
                                        write_outputs)
@@ -45,6 +45,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="plan commitment of the sampling planners (nmp, manual): W [cost/m^2] per m^2 "
                         "of sideways departure from the previous plan; 0 = the paper's planner exactly "
                         "(default: the planner's own)")
+    p.add_argument("--no-guard", action="store_true",
+                   help="nmp without its collision guard: the argmin of the learned cost alone, as in the "
+                        "paper (default: samples that hit the model's own forecast detections lose)")
     p.add_argument("--steps", type=int, default=None, help="steps per episode (default: the scenario's duration)")
     p.add_argument("--no-reference", action="store_true",
                    help="skip the SUMO-driver reference episodes (progress_vs_sumo stays empty)")
@@ -82,6 +85,8 @@ def main(argv: list[str] | None = None) -> int:
 def _main(a: argparse.Namespace) -> int:
     check_planner(a.planner, a.checkpoint)
     check_commitment(a.planner, a.commitment)
+    guard = False if a.no_guard else None
+    check_guard(a.planner, guard)
     if a.episodes < 1:
         raise UserError(f"--episodes: must be >= 1, got {a.episodes}")
     if a.workers is not None and a.workers < 1:
@@ -91,7 +96,8 @@ def _main(a: argparse.Namespace) -> int:
     suites = _suites(a)
     out = Path(a.out)
     seeds = [a.seed + k for k in range(a.episodes)]
-    jobs = [Job(a.planner, a.checkpoint, name, s, net, a.routes, a.steps, a.commitment) for name, net in suites for s in seeds]
+    jobs = [Job(a.planner, a.checkpoint, name, s, net, a.routes, a.steps, a.commitment, guard)
+            for name, net in suites for s in seeds]
     reused: list[dict] = []  # SUMO-driver episodes of an earlier run in --out (same seed and steps)
     ref_jobs: list[Job] = []
     if a.planner != "sumo" and not a.no_reference:
@@ -140,7 +146,7 @@ def _main(a: argparse.Namespace) -> int:
         from nmp_sumo.closedloop.video import record_episode
 
         for name, net in suites:
-            job = Job(a.planner, a.checkpoint, name, seeds[0], net, a.routes, a.steps, a.commitment)
+            job = Job(a.planner, a.checkpoint, name, seeds[0], net, a.routes, a.steps, a.commitment, guard)
             path = out / "videos" / f"{a.planner}_{name}_{seeds[0]}.mp4"
             record_episode(job, path)
             print(f"video: {path}", file=sys.stderr)

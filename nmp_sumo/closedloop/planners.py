@@ -68,12 +68,21 @@ def check_commitment(name: str, commitment: float | None) -> None:
         raise UserError(f"--commitment: must be a finite weight >= 0, got {commitment}")
 
 
+def check_guard(name: str, guard: bool | None) -> None:
+    """``--no-guard`` is only for ``nmp`` (the only planner with a collision guard)."""
+    if guard is not None and name != "nmp":
+        raise UserError(f"--no-guard: only the nmp planner has a collision guard; --planner {name} "
+                        "does not take it")
+
+
 def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
-                 commitment: float | None = None) -> LoadedPlanner:
+                 commitment: float | None = None, guard: bool | None = None) -> LoadedPlanner:
     """The planner ``name`` for an episode on the net of ``vm`` (``commitment``: the sampling
-    planners' plan-commitment weight, None for their default)."""
+    planners' plan-commitment weight, None for their default; ``guard``: nmp's collision guard,
+    None for its default)."""
     check_planner(name, checkpoint)
     check_commitment(name, commitment)
+    check_guard(name, guard)
     if name == "acc":
         return LoadedPlanner(name, ACCPlanner(vm))
     if name == "pdm":
@@ -89,7 +98,7 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
         ckpt = Path(checkpoint) if checkpoint is not None else shipped_checkpoint()
         kw = {} if commitment is None else {"commitment": commitment}
         if name == "nmp":
-            planner = nmp_planner_from_checkpoint(ckpt, **kw)
+            planner = nmp_planner_from_checkpoint(ckpt, **kw, **({} if guard is None else {"guard": guard}))
         else:
             planner = planner_from_checkpoint(ckpt, manual=(name == "manual"), **kw)
         return LoadedPlanner(name, planner, planner.preset)

@@ -59,6 +59,7 @@ class Job:
     routes: str | None = None
     steps: int | None = None  # None: the scenario's duration
     commitment: float | None = None  # sampling planners' plan commitment (None: their default)
+    guard: bool | None = None  # nmp's collision guard (None: its default, on)
 
 
 def job_spec(job: Job):
@@ -91,13 +92,14 @@ def _run_job(job: Job) -> dict:
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)
-    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment)
+    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment, job.guard)
     rec = TraceRecorder()
     res = run_closed_loop(spec, job.seed, loaded.planner, steps=job.steps, preset=loaded.preset, on_step=rec)
     ep = res.episode
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
-           "terminated": ep.terminated, "checkpoint": job.checkpoint, "commitment": job.commitment}
+           "terminated": ep.terminated, "checkpoint": job.checkpoint, "commitment": job.commitment,
+           "guard": job.guard}
     if ep.status != "ok":
         out["status"] = "failed"
         return out
@@ -304,15 +306,16 @@ def append_partial(out_dir: Path, r: dict) -> None:
 
 def resume_partial(out_dir: Path, jobs: list[Job]) -> dict[int, dict]:
     """{index into ``jobs``: episode line} of the jobs an interrupted run into ``out_dir``
-    finished: same planner, suite, seed, steps, checkpoint and commitment, status ok."""
+    finished: same planner, suite, seed, steps, checkpoint, commitment and guard, status ok."""
     stored: dict[tuple[str, str], dict[tuple, dict]] = {}
     done: dict[int, dict] = {}
     for k, job in enumerate(jobs):
         key = (job.planner, job.suite)
         if key not in stored:
-            stored[key] = {(int(r["seed"]), r.get("steps"), r.get("checkpoint"), r.get("commitment")): r
+            stored[key] = {(int(r["seed"]), r.get("steps"), r.get("checkpoint"), r.get("commitment"),
+                            r.get("guard")): r
                            for r in _read_episode_lines(partial_path(out_dir, *key))}
-        r = stored[key].get((job.seed, job.steps, job.checkpoint, job.commitment))
+        r = stored[key].get((job.seed, job.steps, job.checkpoint, job.commitment, job.guard))
         if r is not None and r.get("status") == "ok":
             done[k] = r
     return done

@@ -140,7 +140,7 @@ def record_episode(job, path: str | os.PathLike) -> Path:
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)
-    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment)
+    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment, job.guard)
     video = BEVVideo(vm, model_grid=loaded.preset.grid if loaded.preset is not None else None)
     run_closed_loop(spec, job.seed, loaded.planner, steps=job.steps, preset=loaded.preset,
                     on_step=video.on_step, on_plan=video.on_plan)

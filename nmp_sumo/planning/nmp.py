@@ -3,6 +3,10 @@
 Paper Eq. (1): ``s* = argmin_s sum_t c^t(s^t)`` over ``num_samples`` physically valid candidates
 (straight lines, circles, clothoids x constant accelerations) drawn from the ego's speed and
 curvature; the plan comes back in the world frame with the cost volume for pictures.
+
+In closed loop two terms may join the argmin: plan commitment (:mod:`nmp_sumo.planning.commitment`,
+off by default) and the collision guard (:mod:`nmp_sumo.planning.guard`, on by default: samples
+that drive into the model's own forecast detections lose; ``guard=None`` is the paper's planner).
 """
 
 from __future__ import annotations
@@ -14,9 +18,11 @@ import torch
 
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
+from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
 from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
+from nmp_sumo.planning.guard import GuardConfig, hit_counts
 from nmp_sumo.planning.learned import _Learned
 from nmp_sumo.sampler import plan as sample_and_plan
 from nmp_sumo.train import TrainConfig, load_checkpoint
@@ -27,6 +33,10 @@ from nmp_sumo.train import TrainConfig, load_checkpoint
 # but did not raise the driving score over the 20-seed suites (README, closed loop).
 DEFAULT_COMMITMENT = 0.0
 
+# The collision guard (:mod:`nmp_sumo.planning.guard`) is on by default in closed loop; False (the
+# ``--no-guard`` flag) is the paper's argmin of the learned cost alone.
+DEFAULT_GUARD = True
+
 
 class NMPPlanner(_Learned):
     """NMP from a trained model."""
@@ -34,7 +44,8 @@ class NMPPlanner(_Learned):
     name = "nmp"
 
     def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig, num_samples: int = 10_000,
-                 seed: int = 0, commitment: float = DEFAULT_COMMITMENT) -> None:
+                 seed: int = 0, commitment: float = DEFAULT_COMMITMENT,
+                 guard: GuardConfig | None = GuardConfig() if DEFAULT_GUARD else None) -> None:
         super().__init__(model, preset, cfg)
         if cfg.model != "nmp":
             raise UserError(f"nmp planner: the checkpoint holds a {cfg.model!r} model, not NMP")
@@ -44,6 +55,14 @@ class NMPPlanner(_Learned):
         self._calls = 0
         self.commitment = PlanCommitment(commitment)
         self._fast = for_inference(model)  # BN folded, channels-last: 1.6x faster on the CPU
+        self.guard = guard
+        self.last_obstacles = 0  # forecast detections the guard kept clear of in the last plan
+        if guard is not None:
+            # as the Manual-cost planner: only detections the guard keeps enter NMS
+            self._det_cfg = DetectionConfig(score_threshold=min(max(DetectionConfig.score_threshold,
+                                                                    guard.score_threshold), 0.999))
+            # larger than any difference of two learned cost sums (each within +-clip per step)
+            self._hit_cost = 2.0 * preset.time.num_plan_steps * float(model.cfg.cost_clip) + 1.0
 
     def reset(self) -> None:
         self._calls = 0
@@ -53,18 +72,37 @@ class NMPPlanner(_Learned):
         self._check(inp)
         with torch.no_grad():
             x = self._inputs(inp).contiguous(memory_format=torch.channels_last)
-            cost = self._fast.cost_volume(x)[0].contiguous()
+            if self.guard is None:
+                cost, boxes = self._fast.cost_volume(x)[0].contiguous(), None
+            else:
+                out = self._fast(x)
+                cost = out.cost[0].contiguous()
+                boxes = decode_detections(out, self.preset.grid, self._det_cfg)[0].boxes
+        self.last_obstacles = 0 if boxes is None else len(boxes)
         seed = int(np.random.SeedSequence([self.seed, self._calls]).generate_state(1)[0])
         self._calls += 1
+        commit = self.commitment.for_input(inp, self.preset.time)
+
+        def extra(cands):
+            e = commit(cands)
+            if boxes is None or len(boxes) == 0:
+                return e
+            hits = hit_counts(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), boxes, self.guard)
+            g = (self._hit_cost * hits).astype(np.float32)
+            return g if e is None else g + e
+
         p = sample_and_plan(cost, max(0.0, inp.ego.speed), inp.ego.curvature, self.preset.grid,
-                            self.preset.time, self.num_samples, seed,
-                            extra_cost=self.commitment.for_input(inp, self.preset.time))
+                            self.preset.time, self.num_samples, seed, extra_cost=extra)
         out = self._world(inp, p.xy, cost.cpu().numpy())
         self.commitment.remember(inp.time, out.t, out.xy)
         return out
 
 
 def nmp_planner_from_checkpoint(path: str | Path, num_samples: int = 10_000, seed: int = 0,
-                                commitment: float = DEFAULT_COMMITMENT) -> NMPPlanner:
+                                commitment: float = DEFAULT_COMMITMENT,
+                                guard: bool = DEFAULT_GUARD) -> NMPPlanner:
+    """The NMP planner of a checkpoint; ``guard``: the collision guard on the checkpoint's
+    detections, at its calibrated ``det_threshold``."""
     model, preset, cfg, _ = load_checkpoint(path)
-    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment)
+    g = GuardConfig(score_threshold=cfg.det_threshold) if guard else None
+    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment, g)

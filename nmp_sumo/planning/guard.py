@@ -1,0 +1,94 @@
+"""Collision guard: the NMP's own detections and motion forecasts as a constraint on its samples.
+
+The paper's planner (Eq. (1)) takes the argmin of the learned cost alone; its perception header
+(detections + forecasts) only shapes the backbone in training and explains the plan.  In closed
+loop a cost volume that is too low where another vehicle will be lets a sample through that
+drives into it: on ``traffic_light`` the ego drifted across the lane line into a car it was
+overtaking in the next lane (README, closed loop).  The guard makes that a hard constraint, the
+way trajectory-scoring planners use their own forecasts (the at-fault collision multiplier of
+nuPlan's PDM-Closed, Dauner et al., CoRL 2023):
+
+    s* = argmin_s  ( K * n_hit(s) + sum_t c^t(s^t) ),
+
+``n_hit(s)`` the number of waypoints ``t >= 1`` at which the ego box at ``s^t`` (inflated by
+``margin_lon`` / ``margin_lat``) overlaps the forecast box at ``t`` of a detection at least
+``score_threshold`` probable, and ``K`` larger than any difference of learned cost sums, so the
+learned cost decides among the samples that hit least, and alone when none hits (then the plan
+is the paper's exactly).  As in nuPlan's at-fault rule, two contacts are not the ego's to avoid
+and are not counted: at a waypoint where the ego has not moved since the one before (a standing
+ego is never at fault; and a guard that charged it would push the ego away from a car forecast
+to close in, across a red stop line), and with a box straight behind the ego now (centre behind
+the ego's at ``t = 0``, overlapping it sideways: a follower, whose driver is to avoid it).  Only the NMP's own
+outputs are used, never the simulator's ground truth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from nmp_sumo.geometry import sat_boxes
+
+
+@dataclass(frozen=True)
+class GuardConfig:
+    """Which detections are obstacles and how much room the ego keeps from them."""
+
+    score_threshold: float = 0.3  # detections at least this probable are obstacles
+    margin_lon: float = 0.5  # [m] added to the ego box's front and back
+    margin_lat: float = 0.3  # [m] added to each side
+    min_move: float = 0.1  # [m] since the last waypoint: less is standing (never at fault)
+
+    def __post_init__(self) -> None:
+        if not 0 <= self.score_threshold <= 1:
+            raise ValueError(f"score_threshold: must be in [0, 1], got {self.score_threshold}")
+        if not (self.margin_lon >= 0 and self.margin_lat >= 0):
+            raise ValueError(f"margin_lon: the margins must be >= 0 [m], got {self.margin_lon}, "
+                             f"{self.margin_lat}")
+        if not self.min_move >= 0:
+            raise ValueError(f"min_move: must be >= 0 [m], got {self.min_move}")
+
+
+def hit_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
+               boxes: np.ndarray, cfg: GuardConfig = GuardConfig()) -> np.ndarray:
+    """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` (ego frame), the number
+    of waypoints ``t >= 1`` where the ego, having moved since ``t - 1``, overlaps with its
+    inflated box one of ``boxes (D, T, 5)``, leaving out those straight behind it at ``t = 0``
+    (the ego at the origin heading +x: centre x < 0 and overlapping it sideways)."""
+    xy = np.ascontiguousarray(xy, np.float64)
+    heading = np.ascontiguousarray(heading, np.float64)
+    b = np.asarray(boxes, np.float64)
+    if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
+        raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
+    follower = (b[:, 0, 0] < 0) & (np.abs(b[:, 0, 1]) < 0.5 * (float(ego_size[1]) + b[:, 0, 3]))
+    b = np.ascontiguousarray(b[~follower])
+    if len(b) == 0:
+        return np.zeros(len(xy), np.int64)
+    return _hit_kernel(xy, heading, float(ego_size[0]) + 2 * cfg.margin_lon,
+                       float(ego_size[1]) + 2 * cfg.margin_lat, b, cfg.min_move)
+
+
+@njit(cache=True)
+def _hit_kernel(xy, heading, length, width, boxes, min_move):
+    n, t_n = heading.shape
+    d = boxes.shape[0]
+    r_ego = 0.5 * np.sqrt(length * length + width * width)
+    out = np.zeros(n, np.int64)
+    for i in range(n):
+        for t in range(1, t_n):
+            x, y = xy[i, t, 0], xy[i, t, 1]
+            mx, my = x - xy[i, t - 1, 0], y - xy[i, t - 1, 1]
+            if mx * mx + my * my < min_move * min_move:
+                continue  # standing
+            for k in range(d):
+                dx, dy = boxes[k, t, 0] - x, boxes[k, t, 1] - y
+                rr = r_ego + 0.5 * np.sqrt(boxes[k, t, 2] ** 2 + boxes[k, t, 3] ** 2)
+                if dx * dx + dy * dy >= rr * rr:
+                    continue
+                if sat_boxes(x, y, length, width, heading[i, t], boxes[k, t, 0], boxes[k, t, 1],
+                             boxes[k, t, 2], boxes[k, t, 3], boxes[k, t, 4], 0.0):
+                    out[i] += 1
+                    break
+    return out

@@ -1,0 +1,103 @@
+"""Collision guard: hit counts of candidates against forecast boxes, and the argmin it changes."""
+
+import numpy as np
+import pytest
+import torch
+
+from nmp_sumo.config import get_preset
+from nmp_sumo.geometry import boxes_overlap, sat_boxes
+from nmp_sumo.planning.guard import GuardConfig, hit_counts
+from nmp_sumo.sampler import plan, score
+
+T = np.arange(7) * 0.5  # the presets' plan times [s]
+EGO = (4.5, 1.8)
+NO_MARGIN = GuardConfig(margin_lon=0.0, margin_lat=0.0)
+
+
+def _straight(v: float, y: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    return np.stack([v * T, np.full_like(T, y)], -1), np.zeros_like(T)
+
+
+def _parked(x: float, y: float, heading: float = 0.0) -> np.ndarray:
+    """A standing 4.5 x 1.8 box at (x, y), the same at every t: (1, T, 5)."""
+    return np.tile(np.array([x, y, 4.5, 1.8, heading]), (len(T), 1))[None]
+
+
+def test_scalar_sat_agrees_with_the_vectorised_rule():
+    rng = np.random.default_rng(3)
+    a = np.column_stack([rng.uniform(-4, 4, (400, 2)), rng.uniform(1, 5, (400, 2)), rng.uniform(-3, 3, 400)])
+    b = np.column_stack([rng.uniform(-4, 4, (400, 2)), rng.uniform(1, 5, (400, 2)), rng.uniform(-3, 3, 400)])
+    want = boxes_overlap(a, b)
+    got = np.array([sat_boxes(*a[i], *b[i], 0.0) for i in range(len(a))])
+    np.testing.assert_array_equal(got, want)
+    assert 0 < want.sum() < len(want)  # both outcomes are exercised
+
+
+def test_hit_counts_count_the_waypoints_after_now_that_overlap():
+    # 10 m/s straight ahead; a car standing with its centre 22 m ahead: the ego's box reaches it
+    # (centres < 4.5 m apart) at t = 2.0 and 2.5; at 1.5 and 3.0 the centres are 7 and 8 m apart
+    xy, h = _straight(10.0)
+    n = hit_counts(xy[None], h[None], EGO, _parked(22.0, 0.0), NO_MARGIN)
+    # centres at 15, 20, 25 m are within 4.5 m of 22 at t = 2.0 and 2.5 only
+    assert n.tolist() == [2]
+    # one lane over (3.2 m) it never overlaps; 1.5 m over (boxes 1.8 wide) it still does
+    xy3, _ = _straight(10.0, 3.2)
+    xy15, _ = _straight(10.0, 1.5)
+    assert hit_counts(np.stack([xy3, xy15]), np.zeros((2, len(T))), EGO, _parked(22.0, 0.0), NO_MARGIN).tolist() == [0, 2]
+    # the margins widen the ego box: 2.0 m over is clear without them and a hit with 0.3 m a side
+    xy2, _ = _straight(10.0, 2.0)
+    assert hit_counts(xy2[None], h[None], EGO, _parked(22.0, 0.0), NO_MARGIN).tolist() == [0]
+    assert hit_counts(xy2[None], h[None], EGO, _parked(22.0, 0.0), GuardConfig(margin_lat=0.3)).tolist() == [2]
+    # t = 0 is now and takes no part: an overlap there alone counts nothing
+    far = _parked(0.0, 0.0)
+    far[0, 1:, 0] = 80.0  # overlapping at t = 0, far ahead after
+    assert hit_counts(xy[None], h[None], EGO, far, NO_MARGIN).tolist() == [0]
+    assert hit_counts(xy[None], h[None], EGO, np.zeros((0, len(T), 5)), NO_MARGIN).tolist() == [0]
+
+
+def test_a_standing_ego_and_a_follower_straight_behind_are_not_charged():
+    stand, h = _straight(0.0)
+    # a car forecast to drive into the standing ego from behind, and one standing on it: the ego
+    # has not moved, so neither is its collision (nuPlan: a stopped ego is never at fault)
+    closing = np.stack([np.column_stack([-20.0 + 10.0 * T, np.zeros_like(T), np.full((len(T), 2), [4.5, 1.8]),
+                                         np.zeros_like(T)])])
+    assert hit_counts(stand[None], h[None], EGO, np.concatenate([closing, _parked(3.0, 0.0)]), NO_MARGIN).tolist() == [0]
+    # creeping forward at 1 m/s into the standing one is charged at every waypoint it overlaps
+    creep, _ = _straight(1.0)
+    assert hit_counts(creep[None], h[None], EGO, _parked(4.75, 0.0), NO_MARGIN).tolist() == [6]
+    # driving at 5 m/s with a faster follower closing in straight behind: its contact is not
+    # counted; the same car overtaking 2 m to the side, into which the ego drifts, is
+    slow, _ = _straight(5.0)
+    follower = np.stack([np.column_stack([-6.0 + 8.0 * T, np.zeros_like(T), np.full((len(T), 2), [4.5, 1.8]),
+                                          np.zeros_like(T)])])
+    beside = follower.copy()
+    beside[..., 1] = 2.0  # clear of the ego now (widths 1.8)
+    drift = slow.copy()
+    drift[:, 1] = 0.3 * T  # 0.3 m/s sideways: within 1.8 m of it after 0.67 s
+    dh = np.full_like(T, np.arctan2(0.3, 5.0))
+    assert hit_counts(slow[None], h[None], EGO, follower, NO_MARGIN).tolist() == [0]
+    assert hit_counts(slow[None], h[None], EGO, beside, NO_MARGIN).tolist() == [0]
+    assert hit_counts(drift[None], dh[None], EGO, beside, NO_MARGIN).tolist()[0] >= 4
+    with pytest.raises(ValueError, match="boxes"):
+        hit_counts(slow[None], h[None], EGO, np.zeros((3, 5)))
+
+
+def test_the_guard_turns_the_argmin_away_from_a_forecast_box():
+    p = get_preset("cpu")
+    g = p.grid
+    # a learned cost that wants the ego to keep 10 m/s straight on (a valley along y = 0, cheaper
+    # the further it gets), and a car standing in that lane 25 m ahead
+    cols = (g.y_max - (torch.arange(g.W) + 0.5) * g.voxel)[None, :]
+    rows = (g.x_max - (torch.arange(g.H) + 0.5) * g.voxel)[:, None]
+    c = (cols.abs() * 10.0 - rows * 0.5).expand(p.time.num_plan_steps, g.H, g.W).contiguous()
+    car = _parked(25.0, 0.0)
+    for seed in range(4):
+        free = plan(c, 10.0, 0.0, g, p.time, 4000, seed)
+        assert hit_counts(free.xy[None], free.heading[None], EGO, car).tolist() != [0]  # drives into it
+        guard = lambda cands: 1e6 * hit_counts(cands.xy, cands.heading, EGO, car)  # noqa: E731
+        safe = plan(c, 10.0, 0.0, g, p.time, 4000, seed, extra_cost=guard)
+        assert hit_counts(safe.xy[None], safe.heading[None], EGO, car).tolist() == [0]
+        # among the samples that miss it, the learned cost still decides: the cheapest of those
+        hits = hit_counts(safe.candidates.xy, safe.candidates.heading, EGO, car)
+        s = score(c, torch.from_numpy(safe.candidates.xy).float(), g).numpy()
+        assert safe.cost == pytest.approx(float(s[hits == 0].min()), rel=1e-4, abs=1e-3)
