@@ -272,6 +272,28 @@ def test_crosses_red_stop_line(nets):
     assert not q.crosses_red_stop_line(through[::-1], red).any()
 
 
+def test_the_planner_guard_counts_front_bumper_crossings_of_a_red_line(nets):
+    from nmp_sumo.planning.guard import red_line_crossings
+
+    vm = load_vector_map(nets["cross"])
+    q = MapQueries(vm)
+    end_y = vm.lane_polyline(vm.lane_lookup["SC_0"])[-1, 1]
+    pose = (1.6, end_y - 11.0, np.pi / 2)  # on SC_0, 11 m before its stop line, heading north
+    x = np.linspace(0.0, 1.0, 7)
+    # ego-frame candidates: through the line; centre stopping 1.5 m short (the front bumper,
+    # 2.25 m ahead of it, is over); stopping 3 m short (the bumper 0.75 m before it)
+    cands = np.stack([np.stack([24.0 * x, 0 * x], 1), np.stack([9.5 * x, 0 * x], 1),
+                      np.stack([8.0 * x, 0 * x], 1)])
+    h = np.zeros(cands.shape[:2])
+    red = _cross_signals(vm, {"SC_0"})
+    assert red_line_crossings(cands, h, 4.5, pose, q, red).tolist() == [1, 1, 0]
+    assert red_line_crossings(cands, h, 4.5, pose, q, _cross_signals(vm, set())).tolist() == [0, 0, 0]
+    assert red_line_crossings(cands, h, 4.5, pose, q, ()).tolist() == [0, 0, 0]
+    # the same candidates 200 m back cannot reach the line
+    far = (pose[0], pose[1] - 200.0, pose[2])
+    assert red_line_crossings(cands, h, 4.5, far, q, red).tolist() == [0, 0, 0]
+
+
 # --- bad input --------------------------------------------------------------------------------
 
 def test_corrupt_and_non_sumo_xml_raise_user_error(tmp_path):

@@ -98,7 +98,10 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
         ckpt = Path(checkpoint) if checkpoint is not None else shipped_checkpoint()
         kw = {} if commitment is None else {"commitment": commitment}
         if name == "nmp":
-            planner = nmp_planner_from_checkpoint(ckpt, **kw, **({} if guard is None else {"guard": guard}))
+            from nmp_sumo.hdmap.queries import MapQueries
+
+            planner = nmp_planner_from_checkpoint(ckpt, **kw, **({} if guard is None else {"guard": guard}),
+                                                  queries=MapQueries(vm))
         else:
             planner = planner_from_checkpoint(ckpt, manual=(name == "manual"), **kw)
         return LoadedPlanner(name, planner, planner.preset)

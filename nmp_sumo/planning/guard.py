@@ -19,7 +19,13 @@ and are not counted: at a waypoint where the ego has not moved since the one bef
 ego is never at fault; and a guard that charged it would push the ego away from a car forecast
 to close in, across a red stop line), and with a box straight behind the ego now (centre behind
 the ego's at ``t = 0``, overlapping it sideways: a follower, whose driver is to avoid it).  Only the NMP's own
-outputs are used, never the simulator's ground truth.
+outputs are used, never the simulator's ground truth about other vehicles.
+
+The same count takes the one traffic rule a learned cost can miss by a metre: a waypoint whose
+step from the one before carries the ego's front-bumper point across, in the lane's direction,
+the stop line of a lane whose every signal is red (:meth:`MapQueries.crosses_red_stop_line`,
+the rule of the loss's gamma term; the signal state is the live one the map raster draws).  It
+keeps the ego from creeping over a red line, which a cost with a soft ramp at the line allows.
 """
 
 from __future__ import annotations
@@ -29,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from nmp_sumo.geometry import sat_boxes
+from nmp_sumo.geometry import ego_to_world, sat_boxes
 
 
 @dataclass(frozen=True)
@@ -92,3 +98,28 @@ def _hit_kernel(xy, heading, length, width, boxes, min_move):
                     out[i] += 1
                     break
     return out
+
+
+def red_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose,
+                       queries, signals) -> np.ndarray:
+    """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` in the frame of the ego
+    at ``ego_pose`` (world x, y, heading), the waypoints whose step carries the front-bumper point
+    over a red stop line (``queries``: the net's :class:`MapQueries`; ``signals``: the live
+    :class:`SignalLink` states)."""
+    xy = np.asarray(xy, np.float64)
+    n, t = xy.shape[:2]
+    red = queries.red_stop_lines(signals) if signals else np.zeros(0, np.int64)
+    if len(red) == 0:
+        return np.zeros(n, np.int64)
+    # no red stop line within the candidates' reach: nothing to cross (the common case, cheaply)
+    ends = queries.vm.stop_pts[red]  # (R, 2, 2) world
+    mid = ends.mean(1)
+    half = 0.5 * np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1)
+    reach = float(np.sqrt((xy ** 2).sum(-1)).max()) + float(ego_length)
+    if not np.any(np.hypot(mid[:, 0] - ego_pose[0], mid[:, 1] - ego_pose[1]) <= reach + half):
+        return np.zeros(n, np.int64)
+    h = np.asarray(heading, np.float64)
+    front = xy + 0.5 * float(ego_length) * np.stack([np.cos(h), np.sin(h)], -1)
+    world = ego_to_world(front.reshape(-1, 2), np.asarray(ego_pose[:2], np.float64),
+                         float(ego_pose[2])).reshape(n, t, 2)
+    return queries.crosses_red_stop_line(world, signals).sum(1).astype(np.int64)

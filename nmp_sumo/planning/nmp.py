@@ -22,7 +22,7 @@ from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
 from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
-from nmp_sumo.planning.guard import GuardConfig, hit_counts
+from nmp_sumo.planning.guard import GuardConfig, hit_counts, red_line_crossings
 from nmp_sumo.planning.learned import _Learned
 from nmp_sumo.sampler import plan as sample_and_plan
 from nmp_sumo.train import TrainConfig, load_checkpoint
@@ -45,7 +45,8 @@ class NMPPlanner(_Learned):
 
     def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig, num_samples: int = 10_000,
                  seed: int = 0, commitment: float = DEFAULT_COMMITMENT,
-                 guard: GuardConfig | None = GuardConfig() if DEFAULT_GUARD else None) -> None:
+                 guard: GuardConfig | None = GuardConfig() if DEFAULT_GUARD else None,
+                 queries=None) -> None:
         super().__init__(model, preset, cfg)
         if cfg.model != "nmp":
             raise UserError(f"nmp planner: the checkpoint holds a {cfg.model!r} model, not NMP")
@@ -56,6 +57,7 @@ class NMPPlanner(_Learned):
         self.commitment = PlanCommitment(commitment)
         self._fast = for_inference(model)  # BN folded, channels-last: 1.6x faster on the CPU
         self.guard = guard
+        self.queries = queries  # the net's MapQueries: the guard's red-stop-line rule (None: off)
         self.last_obstacles = 0  # forecast detections the guard kept clear of in the last plan
         if guard is not None:
             # as the Manual-cost planner: only detections the guard keeps enter NMS
@@ -85,9 +87,17 @@ class NMPPlanner(_Learned):
 
         def extra(cands):
             e = commit(cands)
-            if boxes is None or len(boxes) == 0:
+            if self.guard is None:
                 return e
-            hits = hit_counts(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), boxes, self.guard)
+            hits = np.zeros(len(cands), np.int64)
+            if len(boxes):
+                hits += hit_counts(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), boxes, self.guard)
+            if self.queries is not None and inp.world is not None:
+                hits += red_line_crossings(cands.xy, cands.heading, inp.ego.length,
+                                           (inp.ego.x, inp.ego.y, inp.ego.heading), self.queries,
+                                           inp.world.signals)
+            if not hits.any():
+                return e
             g = (self._hit_cost * hits).astype(np.float32)
             return g if e is None else g + e
 
@@ -100,9 +110,9 @@ class NMPPlanner(_Learned):
 
 def nmp_planner_from_checkpoint(path: str | Path, num_samples: int = 10_000, seed: int = 0,
                                 commitment: float = DEFAULT_COMMITMENT,
-                                guard: bool = DEFAULT_GUARD) -> NMPPlanner:
-    """The NMP planner of a checkpoint; ``guard``: the collision guard on the checkpoint's
-    detections, at its calibrated ``det_threshold``."""
+                                guard: bool = DEFAULT_GUARD, queries=None) -> NMPPlanner:
+    """The NMP planner of a checkpoint; ``guard``: the guard on the checkpoint's detections, at
+    its calibrated ``det_threshold``, and (given the net's ``queries``) on red stop lines."""
     model, preset, cfg, _ = load_checkpoint(path)
     g = GuardConfig(score_threshold=cfg.det_threshold) if guard else None
-    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment, g)
+    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment, g, queries)
