@@ -101,3 +101,18 @@ def test_the_guard_turns_the_argmin_away_from_a_forecast_box():
         hits = hit_counts(safe.candidates.xy, safe.candidates.heading, EGO, car)
         s = score(c, torch.from_numpy(safe.candidates.xy).float(), g).numpy()
         assert safe.cost == pytest.approx(float(s[hits == 0].min()), rel=1e-4, abs=1e-3)
+
+
+def test_drive_builds_nmp_with_the_guard_at_the_checkpoint_threshold_and_no_guard_without():
+    from nmp_sumo.closedloop.planners import make_planner
+    from nmp_sumo.hdmap.vector import load_vector_map
+    from nmp_sumo.scenarios import spec_for_scenario
+    from nmp_sumo.shipped import shipped_checkpoint
+    from nmp_sumo.train import load_checkpoint
+
+    vm = load_vector_map(spec_for_scenario("traffic_light", 0).inputs.net)
+    on = make_planner("nmp", None, vm).planner
+    off = make_planner("nmp", None, vm, guard=False).planner
+    thr = load_checkpoint(shipped_checkpoint())[2].det_threshold
+    assert on.guard is not None and on.guard.score_threshold == thr and on.queries is not None
+    assert off.guard is None
