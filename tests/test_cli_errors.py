@@ -116,3 +116,31 @@ def test_train_rejects_a_bad_classification_loss_or_detector_threshold(tmp_path,
                    "--steps", "1", "--set", setting)
     assert_user_error(proc, needle)
     assert not (tmp_path / "run" / "last.pt").exists()
+
+
+def run_script(script: str, *args: str) -> subprocess.CompletedProcess:
+    root = Path(__file__).resolve().parents[1]
+    return subprocess.run([sys.executable, str(root / script), *args], capture_output=True, text=True,
+                          cwd=root, timeout=300)
+
+
+def test_evaluation_scripts_report_bad_input_like_the_cli(tmp_path):
+    missing = tmp_path / "nope.pt"
+    assert_user_error(run_script("evaluation/openloop.py", "--checkpoint", str(missing), "--data", "synthetic:4",
+                                 "--out", str(tmp_path / "ol")), str(missing))
+    assert_user_error(run_script("evaluation/drive.py", "--planner", "nmp", "--checkpoint", str(missing),
+                                 "--scenario", "traffic_light", "--episodes", "1", "--seed", "0",
+                                 "--out", str(tmp_path / "cl")), str(missing))
+    assert_user_error(run_script("evaluation/drive.py", "--planner", "warp-drive", "--scenario", "traffic_light",
+                                 "--episodes", "1", "--seed", "0", "--out", str(tmp_path / "cl")), "warp-drive")
+
+
+def test_evaluation_drive_script_runs_an_episode(tmp_path):
+    out = tmp_path / "cl"
+    proc = run_script("evaluation/drive.py", "--planner", "acc", "--scenario", "traffic_light", "--episodes", "1",
+                      "--seed", "0", "--steps", "30", "--out", str(out), "--workers", "1", "--no-reference", "--json")
+    assert proc.returncode == 0, proc.stderr
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["acc"]["traffic_light"]["episodes"] == 1
