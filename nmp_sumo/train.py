@@ -58,6 +58,26 @@ from nmp_sumo.sampler import plan
 MODELS = ("nmp", "ego-motion", "il")  # what ``TrainConfig.model`` may name
 
 
+TRAINABLE = ("all", "perception_heads")
+PERCEPTION_HEADS = ("cls_head", "reg_head")  # the NMP's modules that perception_heads trains
+
+
+def apply_trainable(model: torch.nn.Module, cfg: "TrainConfig") -> None:
+    """Freeze what ``cfg.trainable`` leaves out (``requires_grad``; call once, before the optimizer)."""
+    if cfg.trainable == "perception_heads":
+        for name, p in model.named_parameters():
+            p.requires_grad_(name.split(".")[0] in PERCEPTION_HEADS)
+
+
+def train_mode(model: torch.nn.Module, cfg: "TrainConfig") -> None:
+    """``model.train()``, with the frozen modules kept in eval mode (BatchNorm statistics fixed)."""
+    model.train()
+    if cfg.trainable == "perception_heads":
+        for name, mod in model.named_children():
+            if name not in PERCEPTION_HEADS:
+                mod.eval()
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """Everything about a training run except the sizes (those are the preset's)."""
@@ -82,6 +102,10 @@ class TrainConfig:
     map_channels: int = 0  # M; 0 = take it from the dataset
     plan_samples: int = 1000  # candidates per validation plan
     init_from: str = ""  # checkpoint whose weights start this run (fine-tuning); "" = random init
+    # what the optimizer updates: "all", or "perception_heads" (only the detection / forecast
+    # heads; backbone and cost head frozen, their BatchNorm statistics too, so a fine-tune from
+    # ``init_from`` leaves the cost volume -- the planner -- bit-identical; needs detection_only)
+    trainable: str = "all"
     # the detector's operating point: detections at least this probable are the ones kept for
     # Table 1 (forecasting) and as the Manual-cost baseline's obstacles; it travels with the
     # checkpoint (``export_checkpoint(..., det_threshold=...)`` sets it from a validation eval)
@@ -110,6 +134,11 @@ class TrainConfig:
             raise ValueError(f"det_threshold: must be in [0, 1], got {self.det_threshold}")
         if self.detection_only and self.planning_only:
             raise ValueError("detection_only: cannot be combined with planning_only")
+        if self.trainable not in TRAINABLE:
+            raise ValueError(f"trainable: expected one of {', '.join(TRAINABLE)}, got {self.trainable!r}")
+        if self.trainable == "perception_heads" and (self.model != "nmp" or not self.detection_only):
+            raise ValueError("trainable: perception_heads trains only the NMP's perception header; "
+                             "it needs model=nmp and detection_only=true")
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -446,7 +475,7 @@ def _validate_baseline(model, ds: SampleDataset, preset: Preset, cfg: TrainConfi
             for key, v in (("total", il), ("planning", il), ("plan_l2_end", end)):
                 sums[key] += v
             count += 1
-    model.train()
+    train_mode(model, cfg)
     return {key: v / max(1, count) for key, v in sums.items()}
 
 
@@ -485,7 +514,7 @@ def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: Tra
             for key, v in vals.items():
                 sums[key] = sums.get(key, 0.0) + v
             count += 1
-    model.train()
+    train_mode(model, cfg)
     res = {key: v / max(1, count) for key, v in sums.items()}
     # over every positive anchor of the validation samples (NaN only when there is none)
     res["cls_recall"] = hits / positives if positives else float("nan")
@@ -527,7 +556,9 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
         raise UserError(f"batch_size: {cfg.batch_size} is not divisible by {world} processes")
     torch.manual_seed(cfg.seed)
     model = build_model(cfg, preset, in_channels(preset, m)).to(device)
-    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    apply_trainable(model, cfg)
+    opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=cfg.lr,
+                            weight_decay=cfg.weight_decay)
     sched = torch.optim.lr_scheduler.LambdaLR(opt, _lr_lambda(cfg))
     start = 0
     if ck is None and cfg.init_from:
@@ -577,7 +608,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
         bar = tqdm(total=cfg.steps, initial=start, desc="train", dynamic_ncols=True)
     history: list[float] = []
     step = start
-    model.train()
+    train_mode(model, cfg)
     try:
         for prep in loader:
             ls = _step_losses(ddp, prep, preset, cfg, device, m)

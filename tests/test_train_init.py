@@ -112,3 +112,38 @@ def test_the_detector_operating_point_travels_with_the_exported_checkpoint(tmp_p
     assert planner_from_checkpoint(dst, manual=True).cost_cfg.score_threshold == 0.3
     with pytest.raises(ValueError, match="det_threshold"):
         export_checkpoint(tmp_path / "a" / "last.pt", tmp_path / "b.pt", det_threshold=1.5)
+
+
+def test_perception_heads_fine_tune_leaves_the_planner_bit_identical(tmp_path):
+    """trainable=perception_heads: only cls_head / reg_head move; the backbone, the cost head and
+    every BatchNorm statistic outside the heads stay exactly the init's, so the cost volume does."""
+    ds = SyntheticDataset(TINY, 8, seed=0)
+    train(quick(), ds, None, tmp_path / "a")
+    src = tmp_path / "a" / "last.pt"
+    train(quick(init_from=str(src), trainable="perception_heads", detection_only=True, lr=1e-2, steps=3),
+          ds, None, tmp_path / "b")
+    ma, *_ = load_checkpoint(src)
+    mb, _, cb, _ = load_checkpoint(tmp_path / "b" / "last.pt")
+    assert cb.trainable == "perception_heads"
+    sa = ma.state_dict()
+    moved = []
+    for k, v in mb.state_dict().items():
+        if k.split(".")[0] in ("cls_head", "reg_head"):
+            moved.append(not torch.equal(v, sa[k]))
+        else:
+            assert torch.equal(v, sa[k]), k
+    assert any(moved)
+    x = torch.as_tensor(ds[0].inputs[None]).float()
+    ma.eval(), mb.eval()
+    with torch.no_grad():
+        assert torch.equal(ma.cost_volume(x), mb.cost_volume(x))
+        assert not torch.equal(ma(x).cls_logits, mb(x).cls_logits)
+
+
+def test_trainable_is_checked():
+    with pytest.raises(ValueError, match="trainable"):
+        TrainConfig(trainable="backbone")
+    with pytest.raises(ValueError, match="detection_only"):
+        TrainConfig(trainable="perception_heads")
+    with pytest.raises(UserError, match="trainable"):
+        apply_overrides(TrainConfig(), ["trainable=heads"])
