@@ -227,3 +227,45 @@ def test_cost_contrast_is_the_cost_in_the_other_boxes_minus_on_the_free_road():
     assert res[0.5][2] == 1 and res[0.5][1] == 1.0 and res[0.5][0] > 15.0
     assert res[1.0] == (0.0, 0.0, 1)
     assert 0.0 not in res  # t = 0 is where every trajectory is at the ego
+
+
+def test_orientation_matches_by_centre_distance_and_bins_by_heading():
+    from nmp_sumo.evaluation.detection import OrientationAccumulator
+
+    def gt(*boxes):
+        b = np.array(boxes, np.float64)[:, None, :].repeat(2, 1)  # (K, T=2, 5)
+        return b, np.ones((len(b), 2), bool)
+
+    acc = OrientationAccumulator(score_threshold=0.3)
+    d20 = np.radians(20.0)
+    # a car at 20 deg found parallel to the ego 1 m off; a crossing car found at 92 deg; one
+    # car at 3 deg whose only detection is 3 m away (missed); a car at 50 deg seen only below
+    # the threshold (missed); a car at 170 deg found at -10 deg (the same footprint: error 0)
+    boxes, valid = gt([10, 0, 4.5, 1.8, d20], [0, 10, 4.5, 1.8, np.pi / 2], [-10, 0, 4.5, 1.8, np.radians(3)],
+                      [20, 5, 4.5, 1.8, np.radians(50)], [0, -10, 4.5, 1.8, np.radians(170)])
+    dets = np.array([[11, 0, 4.5, 1.8, 0.0], [0, 10.5, 4.5, 1.8, np.radians(92)], [-13, 0, 4.5, 1.8, 0.0],
+                     [20, 5, 4.5, 1.8, np.radians(50)], [0, -10, 4.5, 1.8, np.radians(-10)]])
+    scores = np.array([0.9, 0.8, 0.7, 0.2, 0.6])
+    assert acc.add(dets, scores, boxes, valid, np.array([10, 10, 10, 10, 10])) == 3
+    res = {(b["lo"], b["hi"]): b for b in acc.result()}
+    assert res[(15.0, 35.0)]["vehicles"] == 1 and res[(15.0, 35.0)]["median_error"] == pytest.approx(20.0)
+    assert res[(60.0, 90.0)]["matched"] == 1.0 and res[(60.0, 90.0)]["median_error"] == pytest.approx(2.0)
+    assert res[(0.0, 5.0)]["vehicles"] == 1 and res[(0.0, 5.0)]["matched"] == 0.0
+    assert res[(0.0, 5.0)]["median_error"] is None
+    assert res[(35.0, 60.0)]["matched"] == 0.0
+    assert res[(5.0, 15.0)]["vehicles"] == 1 and res[(5.0, 15.0)]["median_error"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_orientation_takes_each_vehicle_once_by_score_and_skips_vehicles_without_points():
+    from nmp_sumo.evaluation.detection import OrientationAccumulator
+
+    acc = OrientationAccumulator(score_threshold=0.1)
+    boxes = np.array([[[0, 5, 4.5, 1.8, 0.0]], [[0, -5, 4.5, 1.8, 0.3]]], np.float64)
+    valid = np.ones((2, 1), bool)
+    # two detections on the first car: the better-scored one (10 deg off) is its match, the other
+    # (exact) finds no free vehicle within 2 m; the second car has no LiDAR point: not counted
+    dets = np.array([[0.5, 5, 4.5, 1.8, np.radians(10)], [0, 5, 4.5, 1.8, 0.0], [0, -5, 4.5, 1.8, 0.3]])
+    assert acc.add(dets, np.array([0.9, 0.5, 0.9]), boxes, valid, np.array([3, 0])) == 1
+    res = acc.result()
+    assert sum(b["vehicles"] for b in res) == 1
+    assert res[0]["median_error"] == pytest.approx(10.0)

@@ -52,6 +52,13 @@ def test_eval_writes_every_table_and_figures(ckpts, tmp_path):
     assert all(0.0 <= v <= 100.0 for v in col.values())
     assert len(list((rep / "figures").glob("*.png"))) == 3
     assert (rep / "table3_planning.csv").read_text().startswith("method,L2 1.0s (m)")
+    # the orientation table: our own (no paper columns), one row per perceiving NMP
+    orient = md.split("### Detection orientation")[1].split("###")[0]
+    assert "| NMP full |" in orient and "paper:" not in orient
+    head = (rep / "orientation.csv").read_text().splitlines()[0]
+    assert head.startswith("method,matched % 0-5 deg,median error 0-5 deg") and "paper" not in head
+    bins = res["methods"]["NMP full"]["orientation"]
+    assert [b["lo"] for b in bins] == [0.0, 5.0, 15.0, 35.0, 60.0]
 
 
 def test_empty_split_gives_marked_empty_rows(ckpts, tmp_path):

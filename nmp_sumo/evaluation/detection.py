@@ -13,6 +13,16 @@ the threshold and is not yet taken, a false positive when that box is taken (a d
 nothing reaches the threshold -- unless it reaches the threshold with a box that has no points,
 in which case it is ignored (neither).  AP is the area under the precision envelope over recall
 (all points, VOC 2010 style), x 100.  With no countable ground truth, AP is ``None``.
+
+Orientation (not in the paper; nuScenes' true-positive matching and orientation error, AOE, by
+orientation bin): detections at least ``score_threshold`` probable are matched to ground-truth
+vehicles (with >= ``min_points`` points) greedily by descending score when their centres are
+within ``match_distance`` = 2 m at t = 0, each vehicle at most once.  A vehicle's bin is its
+heading in the ego frame folded to [0, 90] deg (0: parallel to the ego, 90: crossing); per bin
+the table gives the share of vehicles matched and the median orientation error of the matched
+ones, the smallest angle between the two boxes' headings, with period 180 deg (a box turned by
+half a turn is the same footprint).  An IoU-matched metric cannot show a detector that puts
+every box parallel to the ego: a box 20 deg off rarely reaches IoU 0.5 with its vehicle.
 """
 
 from __future__ import annotations
@@ -28,6 +38,7 @@ from nmp_sumo.config import GridConfig
 from nmp_sumo.model import NMPOutput
 
 MAP_IOUS = (0.5, 0.6, 0.7, 0.8, 0.9)  # Table 4's thresholds
+ORIENTATION_BINS = (0.0, 5.0, 15.0, 35.0, 60.0, 90.0)  # [deg] of the vehicle's heading vs the ego
 
 
 @dataclass(frozen=True)
@@ -189,3 +200,62 @@ class DetectionAccumulator:
     def mean_ap(self, ious=MAP_IOUS) -> dict[float, float | None]:
         """``{iou: AP x 100 or None}`` (one class, vehicles: AP is the mAP)."""
         return {float(t): self.average_precision(t) for t in ious}
+
+
+def folded_heading_deg(heading: np.ndarray) -> np.ndarray:
+    """Headings [rad] -> their angle to the ego's axis, folded to [0, 90] deg."""
+    return np.abs((np.degrees(np.asarray(heading, np.float64)) + 90.0) % 180.0 - 90.0)
+
+
+@dataclass
+class OrientationAccumulator:
+    """nuScenes-style centre-distance matching and orientation error per orientation bin
+    (module doc)."""
+
+    score_threshold: float = 0.5
+    match_distance: float = 2.0  # [m]
+    min_points: int = 1
+    bins: tuple[float, ...] = ORIENTATION_BINS
+    _rel: list = field(default_factory=list)  # folded headings of the counted vehicles [deg]
+    _err: list = field(default_factory=list)  # their orientation errors [deg], NaN when missed
+
+    def add(self, det_boxes: np.ndarray, det_scores: np.ndarray, gt_boxes: np.ndarray,
+            gt_valid: np.ndarray, gt_points: np.ndarray) -> int:
+        """One sample: detections at t = 0 ``(D, 5)``, ``(D,)``; ground truth ``(K, T, 5)``,
+        ``(K, T)``, ``(K,)``.  Returns the number of matched vehicles."""
+        if len(gt_boxes) == 0:
+            return 0
+        gb = np.asarray(gt_boxes, np.float64)[:, 0]
+        counted = np.asarray(gt_valid, bool)[:, 0] & (np.asarray(gt_points) >= self.min_points)
+        gb = gb[counted]
+        err = np.full(len(gb), np.nan)
+        db = np.asarray(det_boxes, np.float64).reshape(-1, 5)
+        ds = np.asarray(det_scores, np.float64).reshape(-1)
+        keep = ds >= self.score_threshold
+        db, ds = db[keep], ds[keep]
+        if len(db) and len(gb):
+            d = np.hypot(db[:, None, 0] - gb[None, :, 0], db[:, None, 1] - gb[None, :, 1])
+            for i in np.argsort(-ds, kind="stable"):
+                row = np.where(np.isnan(err), d[i], np.inf)
+                j = int(row.argmin())
+                if row[j] <= self.match_distance:
+                    err[j] = folded_heading_deg(db[i, 4] - gb[j, 4])
+        self._rel.append(folded_heading_deg(gb[:, 4]))
+        self._err.append(err)
+        return int(np.isfinite(err).sum())
+
+    def result(self) -> list[dict]:
+        """Per bin: ``{"lo", "hi", "vehicles", "matched" (share or None), "median_error" [deg]
+        or None, "mean_error"}``."""
+        rel = np.concatenate(self._rel) if self._rel else np.zeros(0)
+        err = np.concatenate(self._err) if self._err else np.zeros(0)
+        out = []
+        for k, (lo, hi) in enumerate(zip(self.bins[:-1], self.bins[1:])):
+            last = k == len(self.bins) - 2
+            m = (rel >= lo) & ((rel <= hi) if last else (rel < hi))
+            e = err[m][np.isfinite(err[m])]
+            out.append({"lo": lo, "hi": hi, "vehicles": int(m.sum()),
+                        "matched": float(len(e) / m.sum()) if m.sum() else None,
+                        "median_error": float(np.median(e)) if len(e) else None,
+                        "mean_error": float(np.mean(e)) if len(e) else None})
+        return out

@@ -36,7 +36,8 @@ from nmp_sumo.baselines.manual_cost import ManualCostConfig, fill_boxes, plan_ma
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation import report as rp
-from nmp_sumo.evaluation.detection import DetectionAccumulator, DetectionConfig, decode_detections
+from nmp_sumo.evaluation.detection import (DetectionAccumulator, DetectionConfig, OrientationAccumulator,
+                                           decode_detections)
 from nmp_sumo.evaluation.figures import figure4, tags
 from nmp_sumo.evaluation.forecasting import ForecastAccumulator
 from nmp_sumo.evaluation.planning_metrics import LaneFn, PlanningAccumulator
@@ -101,6 +102,7 @@ class Method:
     ablation: str | None = None  # Table 2's row for NMP checkpoints
     failures: int = 0  # plans that raised (ACC) and were replaced by a brake-to-stop
     cost_contrast: CostContrast | None = None  # NMP models with a cost volume
+    orientation: OrientationAccumulator | None = None  # perceiving NMP models
 
     @property
     def plans(self) -> bool:
@@ -171,7 +173,8 @@ def load_methods(paths: list[str], labels: list[str], ds: SampleDataset, acc: bo
                        PlanningAccumulator(times), model, preset, cfg,
                        DetectionAccumulator(),
                        ForecastAccumulator(len(times), score_threshold=cfg.det_threshold), ab,
-                       cost_contrast=None if cfg.detection_only else CostContrast(times))
+                       cost_contrast=None if cfg.detection_only else CostContrast(times),
+                       orientation=OrientationAccumulator(score_threshold=cfg.det_threshold))
         else:
             m = Method(label, cfg.model, names[cfg.model],
                        PlanningAccumulator(times), model, preset, cfg)
@@ -321,6 +324,9 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                     m.detection.add(dets[j].boxes[:, 0], dets[j].scores, s.gt_boxes, s.gt_valid,
                                     s.gt_points)
                     m.forecast.add(dets[j].boxes, dets[j].scores, s.gt_boxes, s.gt_valid, s.gt_points)
+                    if m.orientation is not None:
+                        m.orientation.add(dets[j].boxes[:, 0], dets[j].scores, s.gt_boxes, s.gt_valid,
+                                          s.gt_points)
                 if not m.plans:
                     continue
                 if m.kind == "nmp":
@@ -353,6 +359,7 @@ def _vals(d: dict, times) -> list:
 
 def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]]:
     t3, t4, t1, t2 = rp.planning_table(), rp.detection_table(), rp.forecast_table(), rp.ablation_table()
+    to = rp.orientation_table()
     order = {"ego-motion": 0, "il": 1, "acc": 2, "manual": 3, "nmp": 4}
     for m in sorted(methods, key=lambda m: order[m.kind]):
         pr = m.planning.result() if m.plans else None
@@ -369,11 +376,15 @@ def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]
             t4.add(m.name, m.paper_name, _vals(ap, (0.5, 0.6, 0.7, 0.8, 0.9)))
             t1.add(m.name, m.paper_name, sum((_vals(fr[k], (0.0, 1.0, 2.0, 3.0))
                                               for k in ("along", "across", "l1", "l2")), []))
+        if m.orientation is not None:
+            to.add(m.name, None, [v for b in m.orientation.result()
+                                  for v in ((None if b["matched"] is None else 100 * b["matched"]),
+                                            b["median_error"])])
         t2.add(f"{m.ablation}: {m.name}", m.ablation,
                [ap.get(0.5), ap.get(0.7)] + (_vals(fr["l2"], (1.0, 2.0, 3.0)) if fr else [None] * 3)
                + (row[4:5] + row[6:7] + row[8:9] + row[9:12] if pr is not None else [None] * 6))
     return [("table3_planning", t3), ("table4_detection", t4), ("table1_forecasting", t1),
-            ("table2_ablation", t2)]
+            ("table2_ablation", t2), ("orientation", to)]
 
 
 def write_report(out: Path, methods: list[Method], res: dict, plan_times, header: str) -> Path:
@@ -425,6 +436,7 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
             "map": ({str(t): v for t, v in m.detection.mean_ap().items()} if m.perceives else None),
             "forecast": ({k: {str(t): v for t, v in d.items()}
                           for k, d in m.forecast.result(plan_times).items()} if m.perceives else None),
+            "orientation": m.orientation.result() if m.orientation is not None else None,
             "failed_plans": m.failures,
             "det_threshold": m.cfg.det_threshold if m.cfg is not None else None,
             "operating_point": op_of.get(id(m))}

@@ -13,6 +13,8 @@ import csv
 import io
 from dataclasses import dataclass, field
 
+from nmp_sumo.evaluation.detection import ORIENTATION_BINS
+
 EMPTY = "—"
 
 # --- the paper's numbers (section 4) ----------------------------------------------------------
@@ -49,6 +51,8 @@ PLANNING_COLUMNS = [f"L2 {t}s (m)" for t in ("1.0", "2.0", "3.0")] + \
 DETECTION_COLUMNS = [f"mAP@{t}" for t in ("0.5", "0.6", "0.7", "0.8", "0.9")]
 FORECAST_COLUMNS = [f"{k} {t}s (m)" for k in ("L2 along", "L2 across", "L1", "L2")
                     for t in ("0", "1", "2", "3")]
+ORIENTATION_COLUMNS = [c for lo, hi in zip(ORIENTATION_BINS[:-1], ORIENTATION_BINS[1:])
+                       for c in (f"matched % {lo:g}-{hi:g} deg", f"median error {lo:g}-{hi:g} deg")]
 ABLATION_COLUMNS = ["mAP@0.5", "mAP@0.7"] + [f"Prediction L2 {t}s (m)" for t in (1, 2, 3)] + \
     [f"Collision {t}s (%)" for t in (1, 2, 3)] + [f"Traffic violation {t}s (%)" for t in (1, 2, 3)]
 
@@ -79,12 +83,14 @@ class Table:
 
     def markdown(self) -> str:
         cell = lambda v, d: EMPTY if v is None else f"{v:.{d}f}"  # noqa: E731
-        head = ["Method"] + self.columns + [f"paper: {c}" for c in self.columns]
+        pc = bool(self.paper)  # a table of our own (no paper numbers) has no paper columns
+        head = ["Method"] + self.columns + ([f"paper: {c}" for c in self.columns] if pc else [])
         lines = [f"### {self.title}", "", "| " + " | ".join(head) + " |",
                  "|" + "---|" * len(head)]
         for m, ours, paper in self._all_rows():
             lines.append("| " + " | ".join([m] + [cell(v, d) for v, d in zip(ours, self.digits)]
-                                           + [cell(v, d) for v, d in zip(paper, self.digits)]) + " |")
+                                           + ([cell(v, d) for v, d in zip(paper, self.digits)] if pc else []))
+                         + " |")
         lines += ["", f"{EMPTY}: no data (empty split, no vehicles, or not applicable to the method)."]
         if self.note:
             lines += ["", self.note]
@@ -93,9 +99,10 @@ class Table:
     def csv(self) -> str:
         buf = io.StringIO()
         w = csv.writer(buf)
-        w.writerow(["method"] + self.columns + [f"paper: {c}" for c in self.columns])
+        pc = bool(self.paper)
+        w.writerow(["method"] + self.columns + ([f"paper: {c}" for c in self.columns] if pc else []))
         for m, ours, paper in self._all_rows():
-            w.writerow([m] + ["" if v is None else f"{v:.6g}" for v in list(ours) + list(paper)])
+            w.writerow([m] + ["" if v is None else f"{v:.6g}" for v in list(ours) + (list(paper) if pc else [])])
         return buf.getvalue()
 
 
@@ -112,6 +119,14 @@ def detection_table() -> Table:
 def forecast_table() -> Table:
     return Table("Table 1: motion forecasting (detections matched at IoU >= 0.5)", FORECAST_COLUMNS,
                  PAPER_FORECAST, [2] * 16)
+
+
+def orientation_table() -> Table:
+    return Table("Detection orientation (not in the paper): vehicles matched within 2 m, median "
+                 "heading error [deg], by the vehicle's heading relative to the ego", ORIENTATION_COLUMNS,
+                 {}, [1] * len(ORIENTATION_COLUMNS),
+                 note="A detector that puts every box parallel (or square) to the ego shows here as a "
+                      "median error that grows with the bin; mAP at IoU >= 0.5 hides it.")
 
 
 def ablation_table() -> Table:
