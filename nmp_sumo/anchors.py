@@ -24,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from nmp_sumo.config import GridConfig
 from nmp_sumo.geometry import box_corners
@@ -109,6 +110,84 @@ def rotated_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     inter = np.where(cnt >= 3, inter, 0.0)
     union = a[:, 2] * a[:, 3] + b[:, 2] * b[:, 3] - inter
     return np.clip(inter / np.maximum(union, 1e-12), 0.0, 1.0)
+
+
+@njit(cache=True)
+def _corners_into(b, out):
+    c, s = np.cos(b[4]), np.sin(b[4])
+    hl, hw = 0.5 * b[2], 0.5 * b[3]
+    for k, (u, v) in enumerate(((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0))):  # CCW
+        out[k, 0] = b[0] + c * u * hl - s * v * hw
+        out[k, 1] = b[1] + s * u * hl + c * v * hw
+
+
+@njit(cache=True)
+def _clipped_area(pa, pb, buf, tmp):
+    """Area of the convex polygon ``pa (4, 2)`` clipped by the convex CCW ``pb (4, 2)``
+    (Sutherland-Hodgman; ``buf``, ``tmp`` scratch of >= 16 rows)."""
+    n = 4
+    for k in range(4):
+        buf[k, 0], buf[k, 1] = pa[k, 0], pa[k, 1]
+    for e in range(4):
+        ex0, ey0 = pb[e, 0], pb[e, 1]
+        ex1, ey1 = pb[(e + 1) % 4, 0], pb[(e + 1) % 4, 1]
+        m = 0
+        for k in range(n):
+            px, py = buf[k, 0], buf[k, 1]
+            qx, qy = buf[(k + 1) % n, 0], buf[(k + 1) % n, 1]
+            sp = (ex1 - ex0) * (py - ey0) - (ey1 - ey0) * (px - ex0)  # >= 0: inside (left)
+            sq = (ex1 - ex0) * (qy - ey0) - (ey1 - ey0) * (qx - ex0)
+            if sp >= 0:
+                tmp[m, 0], tmp[m, 1] = px, py
+                m += 1
+            if (sp >= 0) != (sq >= 0):
+                f = sp / (sp - sq)
+                tmp[m, 0], tmp[m, 1] = px + f * (qx - px), py + f * (qy - py)
+                m += 1
+        n = m
+        if n < 3:
+            return 0.0
+        for k in range(n):
+            buf[k, 0], buf[k, 1] = tmp[k, 0], tmp[k, 1]
+    area = 0.0
+    for k in range(n):
+        area += buf[k, 0] * buf[(k + 1) % n, 1] - buf[(k + 1) % n, 0] * buf[k, 1]
+    return 0.5 * abs(area)
+
+
+@njit(cache=True)
+def nms_sorted(boxes, iou):
+    """Greedy NMS over BEV boxes ``(D, 5)`` already sorted best first: the positions kept.  A box
+    is dropped when its IoU with a kept one exceeds ``iou`` (the IoU of :func:`rotated_iou`, to
+    float rounding; only pairs whose bounding circles meet are computed)."""
+    d = boxes.shape[0]
+    removed = np.zeros(d, np.bool_)
+    keep = np.empty(d, np.int64)
+    nk = 0
+    ca = np.empty((4, 2))
+    cb = np.empty((4, 2))
+    buf = np.empty((16, 2))
+    tmp = np.empty((16, 2))
+    for i in range(d):
+        if removed[i]:
+            continue
+        keep[nk] = i
+        nk += 1
+        _corners_into(boxes[i], ca)
+        ri = 0.5 * np.sqrt(boxes[i, 2] ** 2 + boxes[i, 3] ** 2)
+        for j in range(i + 1, d):
+            if removed[j]:
+                continue
+            rj = 0.5 * np.sqrt(boxes[j, 2] ** 2 + boxes[j, 3] ** 2)
+            dx, dy = boxes[j, 0] - boxes[i, 0], boxes[j, 1] - boxes[i, 1]
+            if dx * dx + dy * dy >= (ri + rj) ** 2:
+                continue
+            _corners_into(boxes[j], cb)
+            inter = _clipped_area(ca, cb, buf, tmp)
+            union = boxes[i, 2] * boxes[i, 3] + boxes[j, 2] * boxes[j, 3] - inter
+            if inter / max(union, 1e-12) > iou:
+                removed[j] = True
+    return keep[:nk]
 
 
 def iou_matrix(anchors: np.ndarray, boxes: np.ndarray) -> np.ndarray:

@@ -269,3 +269,28 @@ def test_orientation_takes_each_vehicle_once_by_score_and_skips_vehicles_without
     res = acc.result()
     assert sum(b["vehicles"] for b in res) == 1
     assert res[0]["median_error"] == pytest.approx(10.0)
+
+
+def test_compiled_nms_equals_greedy_nms_over_the_rotated_iou_matrix():
+    """nms (compiled polygon clipping) keeps exactly what the greedy loop over iou_matrix keeps."""
+    from nmp_sumo.anchors import iou_matrix
+
+    def reference(boxes, scores, iou):
+        order = np.argsort(-scores, kind="stable")
+        ious = iou_matrix(boxes[order], boxes[order])
+        removed, keep = np.zeros(len(order), bool), []
+        for i in range(len(order)):
+            if not removed[i]:
+                keep.append(order[i])
+                removed |= ious[i] > iou
+        return keep
+
+    rng = np.random.default_rng(3)
+    for _ in range(60):
+        n = int(rng.integers(1, 60))
+        b = np.c_[rng.uniform(-15, 15, (n, 2)), rng.uniform(3, 6, (n, 1)), rng.uniform(1.5, 2.2, (n, 1)),
+                  rng.uniform(-np.pi, np.pi, n)]
+        b = np.concatenate([b, b + rng.normal(0, 0.4, b.shape)])  # clusters of near-duplicates
+        s = rng.uniform(0, 1, len(b))
+        for thr in (0.1, 0.5):
+            assert nms(b, s, thr).tolist() == reference(b, s, thr)

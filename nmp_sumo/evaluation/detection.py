@@ -33,7 +33,7 @@ from functools import lru_cache
 import numpy as np
 import torch
 
-from nmp_sumo.anchors import decode, iou_matrix, make_anchors
+from nmp_sumo.anchors import decode, iou_matrix, make_anchors, nms_sorted
 from nmp_sumo.config import GridConfig
 from nmp_sumo.model import NMPOutput
 
@@ -73,19 +73,13 @@ class Detections:
 
 
 def nms(boxes: np.ndarray, scores: np.ndarray, iou: float) -> np.ndarray:
-    """Greedy NMS of BEV boxes ``(D, 5)``: indices kept, by descending score."""
+    """Greedy NMS of BEV boxes ``(D, 5)``: indices kept, by descending score (compiled:
+    :func:`nmp_sumo.anchors.nms_sorted`)."""
     order = np.argsort(-np.asarray(scores), kind="stable")
     if len(order) == 0:
         return order
-    ious = iou_matrix(boxes[order], boxes[order])
-    keep = []
-    removed = np.zeros(len(order), bool)
-    for i in range(len(order)):
-        if removed[i]:
-            continue
-        keep.append(order[i])
-        removed |= ious[i] > iou
-    return np.asarray(keep, np.int64)
+    b = np.ascontiguousarray(np.asarray(boxes, np.float64).reshape(-1, 5)[order])
+    return order[nms_sorted(b, float(iou))]
 
 
 @lru_cache(maxsize=8)
