@@ -116,3 +116,32 @@ def test_drive_builds_nmp_with_the_guard_at_the_checkpoint_threshold_and_no_guar
     thr = load_checkpoint(shipped_checkpoint())[2].det_threshold
     assert on.guard is not None and on.guard.score_threshold == thr and on.queries is not None
     assert off.guard is None
+
+
+def test_hit_counts_equal_a_plain_loop_over_every_candidate_waypoint_and_box():
+    """The kernel's pruning (bounding circles, the candidates' bounding box per t) changes no count."""
+    rng = np.random.default_rng(11)
+    n, d = 300, 12
+    v = rng.uniform(0, 15, n)
+    curv = rng.uniform(-0.1, 0.1, n)
+    h = curv[:, None] * v[:, None] * T[None]  # constant-curvature arcs from the origin
+    xy = np.cumsum(np.stack([np.cos(h), np.sin(h)], -1) * (v[:, None, None] * 0.5), 1)
+    xy = np.concatenate([np.zeros((n, 1, 2)), xy[:, :-1]], 1)
+    boxes = np.zeros((d, len(T), 5))
+    boxes[:, :, 0] = rng.uniform(-10, 50, (d, 1)) + rng.uniform(-8, 8, (d, 1)) * T
+    boxes[:, :, 1] = rng.uniform(-12, 12, (d, 1)) + rng.uniform(-3, 3, (d, 1)) * T
+    boxes[:, :, 2], boxes[:, :, 3] = 4.5, 1.8
+    boxes[:, :, 4] = rng.uniform(-np.pi, np.pi, (d, 1))
+    cfg = GuardConfig()
+    got = hit_counts(xy, h, EGO, boxes, cfg)
+    L, W = EGO[0] + 2 * cfg.margin_lon, EGO[1] + 2 * cfg.margin_lat
+    follower = (boxes[:, 0, 0] < 0) & (np.abs(boxes[:, 0, 1]) < 0.5 * (EGO[1] + boxes[:, 0, 3]))
+    want = np.zeros(n, np.int64)
+    for i in range(n):
+        for t in range(1, len(T)):
+            if np.hypot(*(xy[i, t] - xy[i, t - 1])) < cfg.min_move:
+                continue
+            want[i] += any(sat_boxes(xy[i, t, 0], xy[i, t, 1], L, W, h[i, t], *boxes[k, t], 0.0)
+                           for k in range(d) if not follower[k])
+    np.testing.assert_array_equal(got, want)
+    assert 0 < (got > 0).sum() < n  # hits and misses both exercised

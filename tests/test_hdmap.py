@@ -294,6 +294,32 @@ def test_the_planner_guard_counts_front_bumper_crossings_of_a_red_line(nets):
     assert red_line_crossings(cands, h, 4.5, far, q, red).tolist() == [0, 0, 0]
 
 
+
+def test_red_line_crossings_equal_the_map_query_on_the_world_frame_front_bumper_path(nets):
+    """The guard's compiled count is MapQueries.crosses_red_stop_line of the front-bumper steps."""
+    from nmp_sumo.geometry import ego_to_world
+    from nmp_sumo.planning.guard import red_line_crossings
+
+    vm = load_vector_map(nets["cross"])
+    q = MapQueries(vm)
+    end_y = vm.lane_polyline(vm.lane_lookup["SC_0"])[-1, 1]
+    pose = (1.6, end_y - 11.0, np.pi / 2)
+    rng = np.random.default_rng(5)
+    n, t = 400, 7
+    v, curv = rng.uniform(0, 12, n), rng.uniform(-0.15, 0.15, n)
+    h = curv[:, None] * v[:, None] * np.arange(t)[None] * 0.5
+    xy = np.concatenate([np.zeros((n, 1, 2)),
+                         np.cumsum(np.stack([np.cos(h), np.sin(h)], -1) * 0.5 * v[:, None, None], 1)[:, :-1]], 1)
+    for red_lanes in ({"SC_0"}, {"SC_0", "WC_0", "EC_0", "NC_0"}):
+        signals = _cross_signals(vm, red_lanes)
+        front = xy + 2.25 * np.stack([np.cos(h), np.sin(h)], -1)
+        world = ego_to_world(front.reshape(-1, 2), np.array(pose[:2]), pose[2]).reshape(n, t, 2)
+        want = q.crosses_red_stop_line(world, signals).sum(1)
+        got = red_line_crossings(xy, h, 4.5, pose, q, signals)
+        np.testing.assert_array_equal(got, want)
+        assert 0 < (got > 0).sum() < n
+
+
 # --- bad input --------------------------------------------------------------------------------
 
 def test_corrupt_and_non_sumo_xml_raise_user_error(tmp_path):

@@ -169,6 +169,9 @@ class MapQueries:
         # each stop line's direction of travel: its lane's last centre-line segment
         end = vm.lane_off[vm.stop_lane + 1]
         self.stop_direction = (vm.lane_pts[end - 1] - vm.lane_pts[end - 2]).reshape(-1, 2)  # (S, 2)
+        self._stops_of_lane: dict[int, list[int]] = {}  # lane index -> its stop lines
+        for k, i in enumerate(vm.stop_lane.tolist()):
+            self._stops_of_lane.setdefault(int(i), []).append(k)
 
     # --- drivable ---------------------------------------------------------------------------
     def points_on_drivable(self, pts: np.ndarray) -> np.ndarray:
@@ -257,8 +260,8 @@ class MapQueries:
             i = vm.lane_lookup.get(s.in_lane)
             if i is not None:
                 state.setdefault(i, set()).add(s.state)
-        red = {i for i, st in state.items() if st and st <= RED_STATES}
-        return np.array([k for k, i in enumerate(vm.stop_lane.tolist()) if i in red], dtype=np.int64)
+        stops = [k for i, st in state.items() if st and st <= RED_STATES for k in self._stops_of_lane.get(i, ())]
+        return np.array(sorted(stops), dtype=np.int64)
 
     def crosses_red_stop_line(self, path_xy: np.ndarray, signals: Sequence[SignalLink]) -> np.ndarray:
         """Paths ``(T, 2)`` or ``(N, T, 2)`` [m] -> ``(T,)`` / ``(N, T)`` bool: element ``t`` is True

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from nmp_sumo.geometry import ego_to_world, sat_boxes
+from nmp_sumo.geometry import sat_boxes
 
 
 @dataclass(frozen=True)
@@ -115,11 +115,43 @@ def red_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, e
     ends = queries.vm.stop_pts[red]  # (R, 2, 2) world
     mid = ends.mean(1)
     half = 0.5 * np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1)
-    reach = float(np.sqrt((xy ** 2).sum(-1)).max()) + float(ego_length)
+    reach = float(np.abs(xy).max()) * np.sqrt(2.0) + float(ego_length)  # an upper bound
     if not np.any(np.hypot(mid[:, 0] - ego_pose[0], mid[:, 1] - ego_pose[1]) <= reach + half):
         return np.zeros(n, np.int64)
-    h = np.asarray(heading, np.float64)
-    front = xy + 0.5 * float(ego_length) * np.stack([np.cos(h), np.sin(h)], -1)
-    world = ego_to_world(front.reshape(-1, 2), np.asarray(ego_pose[:2], np.float64),
-                         float(ego_pose[2])).reshape(n, t, 2)
-    return queries.crosses_red_stop_line(world, signals).sum(1).astype(np.int64)
+    near = np.hypot(mid[:, 0] - ego_pose[0], mid[:, 1] - ego_pose[1]) <= reach + half
+    lines = red[near]  # the red stop lines within reach (the same answer as all of them)
+    return _red_kernel(np.ascontiguousarray(xy), np.ascontiguousarray(heading, np.float64),
+                       0.5 * float(ego_length), float(ego_pose[0]), float(ego_pose[1]),
+                       float(ego_pose[2]), np.ascontiguousarray(queries.vm.stop_pts[lines], np.float64),
+                       np.ascontiguousarray(queries.stop_direction[lines], np.float64))
+
+
+@njit(cache=True)
+def _cross(ox, oy, ax, ay, bx, by):
+    return (ax - ox) * (by - oy) - (ay - oy) * (bx - ox)
+
+
+@njit(cache=True)
+def _red_kernel(xy, heading, half_length, ex, ey, eh, stops, direction):
+    """:meth:`MapQueries.crosses_red_stop_line` of the front-bumper steps, summed over t, for
+    the given (red) stop lines ``stops (R, 2, 2)`` (world) and their ``direction (R, 2)``."""
+    n, t_n = heading.shape
+    c, s = np.cos(eh), np.sin(eh)
+    out = np.zeros(n, np.int64)
+    for i in range(n):
+        px = py = 0.0
+        for t in range(t_n):
+            fx = xy[i, t, 0] + half_length * np.cos(heading[i, t])
+            fy = xy[i, t, 1] + half_length * np.sin(heading[i, t])
+            qx, qy = c * fx - s * fy + ex, s * fx + c * fy + ey  # world, as ego_to_world
+            if t > 0:
+                for r in range(stops.shape[0]):
+                    ax, ay, bx, by = stops[r, 0, 0], stops[r, 0, 1], stops[r, 1, 0], stops[r, 1, 1]
+                    d1, d2 = _cross(ax, ay, bx, by, px, py), _cross(ax, ay, bx, by, qx, qy)
+                    d3, d4 = _cross(px, py, qx, qy, ax, ay), _cross(px, py, qx, qy, bx, by)
+                    if (d1 * d2 <= 0 and d3 * d4 <= 0 and not (d1 == 0 and d2 == 0 and d3 == 0 and d4 == 0)
+                            and (qx - px) * direction[r, 0] + (qy - py) * direction[r, 1] > 0):
+                        out[i] += 1
+                        break
+            px, py = qx, qy
+    return out
