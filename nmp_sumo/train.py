@@ -16,7 +16,9 @@ and share the checkpoints, resume, validation and TensorBoard logs of the NMP.
 ``--data synthetic:N`` trains on N samples of :class:`nmp_sumo.sample.SyntheticDataset` (tests and
 benchmarks only).  ``--set`` takes any :class:`TrainConfig` field (``lr=3e-4``) or loss field
 (``loss.use_gamma=false``); the paper's Table 2 ablations are ``detection_only=true``,
-``planning_only=true``, ``input_sweeps=5`` and ``loss.use_gamma=false``.
+``planning_only=true``, ``input_sweeps=5`` and ``loss.use_gamma=false``.  ``trainable=perception_heads``
+(with ``detection_only=true`` and ``init_from``) fine-tunes only the detection / forecast heads and
+leaves the cost volume bit-identical.
 
 Writes under ``RUN/``: ``step_XXXXXX.pt`` every ``ckpt_every`` steps and ``last.pt`` (atomically;
 each carries the preset, the train config, the step, model / optimizer / scheduler / RNG state),
