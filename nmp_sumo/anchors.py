@@ -159,7 +159,8 @@ def _clipped_area(pa, pb, buf, tmp):
 def nms_sorted(boxes, iou):
     """Greedy NMS over BEV boxes ``(D, 5)`` already sorted best first: the positions kept.  A box
     is dropped when its IoU with a kept one exceeds ``iou`` (the IoU of :func:`rotated_iou`, to
-    float rounding; only pairs whose bounding circles meet are computed)."""
+    float rounding, clipped to 1; only pairs whose bounding circles meet are computed).  A box of
+    zero area overlaps nothing here (:func:`rotated_iou` counts every point inside it)."""
     d = boxes.shape[0]
     removed = np.zeros(d, np.bool_)
     keep = np.empty(d, np.int64)
@@ -185,7 +186,7 @@ def nms_sorted(boxes, iou):
             _corners_into(boxes[j], cb)
             inter = _clipped_area(ca, cb, buf, tmp)
             union = boxes[i, 2] * boxes[i, 3] + boxes[j, 2] * boxes[j, 3] - inter
-            if inter / max(union, 1e-12) > iou:
+            if min(inter / max(union, 1e-12), 1.0) > iou:  # clipped as rotated_iou
                 removed[j] = True
     return keep[:nk]
 

@@ -141,6 +141,8 @@ class TrainConfig:
         if self.trainable == "perception_heads" and (self.model != "nmp" or not self.detection_only):
             raise ValueError("trainable: perception_heads trains only the NMP's perception header; "
                              "it needs model=nmp and detection_only=true")
+        if self.trainable == "perception_heads" and not self.init_from:
+            raise ValueError("trainable: perception_heads fine-tunes a trained model; it needs init_from")
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -550,6 +552,9 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
         if ck["in_channels"] != in_channels(preset, m):
             raise UserError(f"checkpoint: {last} has {ck['in_channels']} input channels, this run "
                             f"{in_channels(preset, m)} (input_sweeps / map_channels differ)")
+        if ck["train_cfg"].get("trainable", "all") != cfg.trainable:
+            raise UserError(f"checkpoint: {last} trained {ck['train_cfg'].get('trainable', 'all')!r}, this "
+                            f"run {cfg.trainable!r} (pass the same --set trainable=... to resume)")
     elif last.exists():
         raise UserError(f"out: {out_dir} already holds a run (last.pt); pass --resume or another --out")
 

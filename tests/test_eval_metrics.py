@@ -290,7 +290,7 @@ def test_compiled_nms_equals_greedy_nms_over_the_rotated_iou_matrix():
         n = int(rng.integers(1, 60))
         b = np.c_[rng.uniform(-15, 15, (n, 2)), rng.uniform(3, 6, (n, 1)), rng.uniform(1.5, 2.2, (n, 1)),
                   rng.uniform(-np.pi, np.pi, n)]
-        b = np.concatenate([b, b + rng.normal(0, 0.4, b.shape)])  # clusters of near-duplicates
+        b = np.concatenate([b, b + rng.normal(0, 0.4, b.shape), b[: n // 2]])  # near and exact duplicates
         s = rng.uniform(0, 1, len(b))
-        for thr in (0.1, 0.5):
+        for thr in (0.1, 0.5, 1.0):
             assert nms(b, s, thr).tolist() == reference(b, s, thr)

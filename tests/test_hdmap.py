@@ -306,11 +306,12 @@ def test_red_line_crossings_equal_the_map_query_on_the_world_frame_front_bumper_
     pose = (1.6, end_y - 11.0, np.pi / 2)
     rng = np.random.default_rng(5)
     n, t = 400, 7
-    v, curv = rng.uniform(0, 12, n), rng.uniform(-0.15, 0.15, n)
-    h = curv[:, None] * v[:, None] * np.arange(t)[None] * 0.5
-    xy = np.concatenate([np.zeros((n, 1, 2)),
-                         np.cumsum(np.stack([np.cos(h), np.sin(h)], -1) * 0.5 * v[:, None, None], 1)[:, :-1]], 1)
-    for red_lanes in ({"SC_0"}, {"SC_0", "WC_0", "EC_0", "NC_0"}):
+    for vmax, red_lanes in ((12, {"SC_0"}), (12, {"SC_0", "WC_0", "EC_0", "NC_0"}),
+                            (5, {"SC_0", "WC_0", "EC_0", "NC_0"})):  # slow: the far lines out of reach
+        v, curv = rng.uniform(0, vmax, n), rng.uniform(-0.15, 0.15, n)
+        h = curv[:, None] * v[:, None] * np.arange(t)[None] * 0.5
+        xy = np.concatenate([np.zeros((n, 1, 2)), np.cumsum(np.stack([np.cos(h), np.sin(h)], -1)
+                                                            * 0.5 * v[:, None, None], 1)[:, :-1]], 1)
         signals = _cross_signals(vm, red_lanes)
         front = xy + 2.25 * np.stack([np.cos(h), np.sin(h)], -1)
         world = ego_to_world(front.reshape(-1, 2), np.array(pose[:2]), pose[2]).reshape(n, t, 2)

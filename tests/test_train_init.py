@@ -140,10 +140,20 @@ def test_perception_heads_fine_tune_leaves_the_planner_bit_identical(tmp_path):
         assert not torch.equal(ma(x).cls_logits, mb(x).cls_logits)
 
 
-def test_trainable_is_checked():
+def test_trainable_is_checked(tmp_path):
     with pytest.raises(ValueError, match="trainable"):
         TrainConfig(trainable="backbone")
     with pytest.raises(ValueError, match="detection_only"):
         TrainConfig(trainable="perception_heads")
+    with pytest.raises(ValueError, match="init_from"):
+        TrainConfig(trainable="perception_heads", detection_only=True)
     with pytest.raises(UserError, match="trainable"):
         apply_overrides(TrainConfig(), ["trainable=heads"])
+    # a perception_heads run resumes only as one (its optimizer holds the heads alone)
+    ds = SyntheticDataset(TINY, 8, seed=0)
+    train(quick(), ds, None, tmp_path / "a")
+    heads = quick(init_from=str(tmp_path / "a" / "last.pt"), trainable="perception_heads", detection_only=True,
+                  steps=2)
+    train(heads, ds, None, tmp_path / "b")
+    with pytest.raises(UserError, match="trainable"):
+        train(dataclasses.replace(heads, trainable="all", steps=3), ds, None, tmp_path / "b", resume=True)

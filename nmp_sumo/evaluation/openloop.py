@@ -174,7 +174,8 @@ def load_methods(paths: list[str], labels: list[str], ds: SampleDataset, acc: bo
                        DetectionAccumulator(),
                        ForecastAccumulator(len(times), score_threshold=cfg.det_threshold), ab,
                        cost_contrast=None if cfg.detection_only else CostContrast(times),
-                       orientation=OrientationAccumulator(score_threshold=cfg.det_threshold))
+                       orientation=(None if cfg.planning_only
+                                    else OrientationAccumulator(score_threshold=cfg.det_threshold)))
         else:
             m = Method(label, cfg.model, names[cfg.model],
                        PlanningAccumulator(times), model, preset, cfg)
