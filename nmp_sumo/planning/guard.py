@@ -116,9 +116,9 @@ def red_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, e
     mid = ends.mean(1)
     half = 0.5 * np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1)
     reach = float(np.abs(xy).max()) * np.sqrt(2.0) + float(ego_length)  # an upper bound
-    if not np.any(np.hypot(mid[:, 0] - ego_pose[0], mid[:, 1] - ego_pose[1]) <= reach + half):
-        return np.zeros(n, np.int64)
     near = np.hypot(mid[:, 0] - ego_pose[0], mid[:, 1] - ego_pose[1]) <= reach + half
+    if not near.any():
+        return np.zeros(n, np.int64)
     lines = red[near]  # the red stop lines within reach (the same answer as all of them)
     return _red_kernel(np.ascontiguousarray(xy), np.ascontiguousarray(heading, np.float64),
                        0.5 * float(ego_length), float(ego_pose[0]), float(ego_pose[1]),
