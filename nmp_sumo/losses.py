@@ -124,12 +124,16 @@ def stack_targets(targets: list[AnchorTargets], device: torch.device) -> tuple[t
     return label, reg, valid
 
 
+def flatten_logits(out: NMPOutput) -> torch.Tensor:
+    """``cls (B, N)`` in the anchors' ``(h, w, A)`` order."""
+    b, a, h, w = out.cls_logits.shape
+    return out.cls_logits.permute(0, 2, 3, 1).reshape(b, h * w * a)
+
+
 def flatten_outputs(out: NMPOutput) -> tuple[torch.Tensor, torch.Tensor]:
     """``cls (B, N)`` and ``reg (B, N, T, 6)`` in the anchors' ``(h, w, A)`` order."""
     b, a, t, _, h, w = out.reg.shape
-    cls = out.cls_logits.permute(0, 2, 3, 1).reshape(b, h * w * a)
-    reg = out.reg.permute(0, 4, 5, 1, 2, 3).reshape(b, h * w * a, t, 6)
-    return cls, reg
+    return flatten_logits(out), out.reg.permute(0, 4, 5, 1, 2, 3).reshape(b, h * w * a, t, 6)
 
 
 def classification_loss(logits: torch.Tensor, label: torch.Tensor, cfg: LossConfig) -> torch.Tensor:

@@ -51,7 +51,7 @@ from nmp_sumo.baselines.ego_motion import EgoMotionMLP, imitation_loss
 from nmp_sumo.baselines.il import ILPlanner
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.losses import LossConfig, Losses, Negatives, ViolationFn, sample_negatives, \
+from nmp_sumo.losses import LossConfig, Losses, Negatives, ViolationFn, flatten_logits, sample_negatives, \
     stack_targets, total_loss
 from nmp_sumo.model import NMP, legacy_input_norm
 from nmp_sumo.sample import Batch, SampleDataset, SyntheticDataset, collate
@@ -502,7 +502,7 @@ def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: Tra
             ls = total_loss(out, batch, tuple(t.to(device) for t in prep.targets),
                             prep.negatives, preset.grid, cfg.loss)
             label = prep.targets[0].to(device)
-            p = torch.sigmoid(out.cls_logits.permute(0, 2, 3, 1).reshape(len(batch), -1))
+            p = torch.sigmoid(flatten_logits(out))
             pos = label == 1
             hits += int((p[pos] > 0.5).sum())
             positives += int(pos.sum())

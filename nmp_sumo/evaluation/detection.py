@@ -35,6 +35,7 @@ import torch
 
 from nmp_sumo.anchors import decode, iou_matrix, make_anchors, nms_sorted
 from nmp_sumo.config import GridConfig
+from nmp_sumo.losses import flatten_logits
 from nmp_sumo.model import NMPOutput
 
 MAP_IOUS = (0.5, 0.6, 0.7, 0.8, 0.9)  # Table 4's thresholds
@@ -95,7 +96,7 @@ def decode_detections(out: NMPOutput, grid: GridConfig,
     network's layout), so a closed-loop planner pays for its candidates, not for every anchor."""
     anchors = _flat_anchors(grid)
     bsz, a, t, _, h, w = out.reg.shape
-    logits = out.cls_logits.permute(0, 2, 3, 1).reshape(bsz, h * w * a)  # the (h, w, A) order
+    logits = flatten_logits(out)  # the anchors' (h, w, A) order
     prob = torch.sigmoid(logits.float()).detach().cpu().numpy()
     res = []
     for b in range(len(prob)):
