@@ -27,7 +27,7 @@ import numpy as np
 from numba import njit
 
 from nmp_sumo.config import GridConfig
-from nmp_sumo.geometry import box_corners
+from nmp_sumo.geometry import box_corners, box_corners_into
 
 ANCHOR_SIZES = ((4.5, 1.8), (6.5, 2.2), (12.0, 2.5))  # (length, width) [m]
 ANCHOR_HEADINGS = (0.0, np.pi / 4, np.pi / 2, -np.pi / 4)  # [rad]
@@ -113,15 +113,6 @@ def rotated_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def _corners_into(b, out):
-    c, s = np.cos(b[4]), np.sin(b[4])
-    hl, hw = 0.5 * b[2], 0.5 * b[3]
-    for k, (u, v) in enumerate(((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0))):  # CCW
-        out[k, 0] = b[0] + c * u * hl - s * v * hw
-        out[k, 1] = b[1] + s * u * hl + c * v * hw
-
-
-@njit(cache=True)
 def _clipped_area(pa, pb, buf, tmp):
     """Area of the convex polygon ``pa (4, 2)`` clipped by the convex CCW ``pb (4, 2)``
     (Sutherland-Hodgman; ``buf``, ``tmp`` scratch of >= 16 rows)."""
@@ -174,7 +165,7 @@ def nms_sorted(boxes, iou):
             continue
         keep[nk] = i
         nk += 1
-        _corners_into(boxes[i], ca)
+        box_corners_into(boxes[i, 0], boxes[i, 1], boxes[i, 2], boxes[i, 3], boxes[i, 4], ca)
         ri = 0.5 * np.sqrt(boxes[i, 2] ** 2 + boxes[i, 3] ** 2)
         for j in range(i + 1, d):
             if removed[j]:
@@ -183,7 +174,7 @@ def nms_sorted(boxes, iou):
             dx, dy = boxes[j, 0] - boxes[i, 0], boxes[j, 1] - boxes[i, 1]
             if dx * dx + dy * dy >= (ri + rj) ** 2:
                 continue
-            _corners_into(boxes[j], cb)
+            box_corners_into(boxes[j, 0], boxes[j, 1], boxes[j, 2], boxes[j, 3], boxes[j, 4], cb)
             inter = _clipped_area(ca, cb, buf, tmp)
             union = boxes[i, 2] * boxes[i, 3] + boxes[j, 2] * boxes[j, 3] - inter
             if min(inter / max(union, 1e-12), 1.0) > iou:  # clipped as rotated_iou

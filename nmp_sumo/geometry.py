@@ -140,20 +140,25 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray, margin: float = 0.0) -> np.ndarr
 
 
 @njit(cache=True)
+def box_corners_into(x, y, length, width, heading, out):
+    """:func:`box_corners` of one box, compiled, into ``out (4, 2)`` (the same order)."""
+    c, s = np.cos(heading), np.sin(heading)
+    hl, hw = 0.5 * length, 0.5 * width
+    for m in range(4):
+        lx = hl if (m == 0 or m == 3) else -hl
+        ly = hw if (m == 0 or m == 1) else -hw
+        out[m, 0] = x + c * lx - s * ly
+        out[m, 1] = y + s * lx + c * ly
+
+
+@njit(cache=True)
 def sat_boxes(ax, ay, al, aw, ah, bx, by, bl, bw, bh, margin):
     """Scalar separating-axis test of box a ``(x, y, length, width, heading)`` against box b
     (same rule as :func:`boxes_overlap`: they overlap by more than ``margin``); compiled."""
     ci = np.empty((4, 2))
     cj = np.empty((4, 2))
-    for k in range(2):
-        x, y, hl, hw, h = (ax, ay, 0.5 * al, 0.5 * aw, ah) if k == 0 else (bx, by, 0.5 * bl, 0.5 * bw, bh)
-        c, s = np.cos(h), np.sin(h)
-        out = ci if k == 0 else cj
-        for m in range(4):
-            lx = hl if (m == 0 or m == 3) else -hl
-            ly = hw if (m == 0 or m == 1) else -hw
-            out[m, 0] = x + c * lx - s * ly
-            out[m, 1] = y + s * lx + c * ly
+    box_corners_into(ax, ay, al, aw, ah, ci)
+    box_corners_into(bx, by, bl, bw, bh, cj)
     for k in range(4):
         h = ah if k < 2 else bh
         c, s = np.cos(h), np.sin(h)
