@@ -110,8 +110,10 @@ def test_atomic_write_leaves_no_half_file(tmp_path):
 
 
 @pytest.mark.parametrize("setting, needle", [("loss.cls_loss=hinge", "cls_loss"),
-                                             ("det_threshold=1.5", "det_threshold")])
-def test_train_rejects_a_bad_classification_loss_or_detector_threshold(tmp_path, setting, needle):
+                                             ("det_threshold=1.5", "det_threshold"),
+                                             ("trainable=perception_heads", "detection_only"),
+                                             ("trainable=backbone", "trainable")])
+def test_train_rejects_a_bad_setting_in_one_line(tmp_path, setting, needle):
     proc = run_cli("train", "--data", "synthetic:4", "--preset", "tiny", "--out", str(tmp_path / "run"),
                    "--steps", "1", "--set", setting)
     assert_user_error(proc, needle)
