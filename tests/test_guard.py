@@ -145,3 +145,47 @@ def test_hit_counts_equal_a_plain_loop_over_every_candidate_waypoint_and_box():
                            for k in range(d) if not follower[k])
     np.testing.assert_array_equal(got, want)
     assert 0 < (got > 0).sum() < n  # hits and misses both exercised
+
+
+def test_shift_forecast_moves_along_the_forecast_and_past_its_end():
+    from nmp_sumo.planning.guard import shift_forecast
+
+    w = np.zeros((1, len(T), 5))
+    w[0, :, 0] = 4.0 * T  # 4 m/s along x
+    w[0, :, 4] = np.arange(len(T)) * 0.1
+    w[0, :, 2:4] = EGO
+    out = shift_forecast(w, 0.25, 0.5)
+    np.testing.assert_allclose(out[0, :, 0], 4.0 * (T + 0.25))  # the last one extrapolated
+    np.testing.assert_allclose(out[0, :, 4], w[0, :, 4])  # the waypoint at or before each time
+    np.testing.assert_array_equal(shift_forecast(w, 0.0, 0.5), w)
+
+
+def test_obstacle_memory_coasts_a_dropped_detection_then_forgets_it():
+    from nmp_sumo.planning.guard import ObstacleMemory
+
+    car = _parked(10.0, 0.0)  # ego frame, the ego at the world origin heading +x
+    none = np.zeros((0, len(T), 5))
+    m = ObstacleMemory(GuardConfig(coast_s=0.3), 0.5)
+    assert m.update(5.0, (0.0, 0.0, 0.0), car).shape == (1, len(T), 5)
+    # the detector drops it; the ego has moved 1 m on: it stays, where it stands, in the new frame
+    for now in (5.1, 5.2, 5.3):
+        kept = m.update(now, (1.0, 0.0, 0.0), none)
+        assert kept.shape == (1, len(T), 5)
+        np.testing.assert_allclose(kept[0, :, 0], 9.0)
+    assert m.update(5.4, (1.0, 0.0, 0.0), none).shape == (0, len(T), 5)  # 0.4 s unseen: gone
+    # a detection within coast_match of where the remembered one is now replaces it; one farther
+    # away is another vehicle, and both are obstacles
+    m.reset()
+    m.update(5.0, (0.0, 0.0, 0.0), car)
+    assert m.update(5.1, (0.0, 0.0, 0.0), _parked(11.5, 0.0)).shape == (1, len(T), 5)
+    assert m.update(5.2, (0.0, 0.0, 0.0), _parked(20.0, 0.0)).shape == (2, len(T), 5)
+    # a moving car is moved along its forecast: 8 m/s, dropped for 0.2 s -> 1.6 m further on
+    mover = _parked(10.0, 3.2)
+    mover[0, :, 0] += 8.0 * T
+    m.reset()
+    m.update(5.0, (0.0, 0.0, 0.0), mover)
+    np.testing.assert_allclose(m.update(5.2, (0.0, 0.0, 0.0), none)[0, :, 0], 11.6 + 8.0 * T)
+    # switched off, it is the detections alone
+    off = ObstacleMemory(GuardConfig(coast_s=0.0), 0.5)
+    off.update(5.0, (0.0, 0.0, 0.0), car)
+    assert off.update(5.1, (0.0, 0.0, 0.0), none).shape == (0, len(T), 5)

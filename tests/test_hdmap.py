@@ -427,3 +427,56 @@ def test_real_lefthand_net_rasterizes_with_divider_on_the_right():
         d = lane[1] - lane[0]
         off = vm.boundary_polyline(b)[0] - lane[0]
         assert d[0] * off[1] - d[1] * off[0] < 0
+
+
+def test_lane_directions_near_lists_the_centre_line_segments_within_reach(nets):
+    q = MapQueries(load_vector_map(nets["twoway"]))
+    qi, direction, dist = q.lane_directions_near(np.array([[50.0, -1.0], [50.0, 0.0], [50.0, 20.0]]), 1.0)
+    # the first point is 0.6 m from AB_1's centre line (y = -1.6, heading +x); the second is 1.6 m
+    # from AB_1 and from BA_0 (y = +1.6), the third in the field: neither within 1 m
+    assert set(qi.tolist()) == {0}
+    np.testing.assert_allclose(dist, 0.6, atol=1e-6)
+    np.testing.assert_allclose(direction, 0.0, atol=1e-6)
+    qi, direction, _ = q.lane_directions_near(np.array([[50.0, 0.0]]), 1.7)
+    assert sorted(np.round(np.abs(direction), 6).tolist()) == [0.0, round(np.pi, 6)]  # both ways
+
+
+def test_the_guard_turns_detections_onto_the_lane_under_them(nets):
+    from nmp_sumo.planning.guard import GuardConfig, align_to_lanes
+
+    q = MapQueries(load_vector_map(nets["twoway"]))
+    pose = (40.0, -1.6, 0.3)  # the ego on AB_1, turned 0.3 rad to its left
+    t = np.arange(7) * 0.5
+
+    def det(x, y, heading, speed=5.0):
+        """A box on the world point (x, y), heading ``heading`` [world rad], forecast to drive
+        straight on along it: (T, 5) in the ego frame."""
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        px, py = x + speed * t * np.cos(heading), y + speed * t * np.sin(heading)
+        ex, ey = c * (px - pose[0]) + s * (py - pose[1]), -s * (px - pose[0]) + c * (py - pose[1])
+        return np.column_stack([ex, ey, np.full_like(t, 4.5), np.full_like(t, 1.8), np.full_like(t, heading - pose[2])])
+
+    d20 = np.radians(20.0)
+    boxes = np.stack([det(50.0, -1.6, d20),  # on AB_1, 20 deg off it: turned onto +x
+                      det(50.0, -1.4, np.pi + np.radians(15.0)),  # reversed sense, 15 deg off: turned to pi
+                      det(50.0, -1.6, np.radians(2.0)),  # 2 deg off: the detector is right
+                      det(50.0, -1.6, np.radians(60.0)),  # 60 deg off: not driving along it
+                      det(50.0, 0.0, d20)])  # on the centre line: 1.6 m from either lane's
+    out = align_to_lanes(boxes, pose, q)
+    world_heading = out[:, :, 4] + pose[2]
+    np.testing.assert_allclose(world_heading[0], 0.0, atol=1e-9)
+    np.testing.assert_allclose(world_heading[1], np.pi, atol=1e-9)
+    np.testing.assert_allclose(world_heading[2:], (boxes[2:, :, 4] + pose[2]), atol=1e-12)
+    np.testing.assert_array_equal(out[2:], boxes[2:])
+    # the forecast path turns with the box, about its present centre: still 5 m/s, now along +x
+    step = np.diff(out[0, :, :2], axis=0)
+    np.testing.assert_allclose(np.hypot(step[:, 0], step[:, 1]), 2.5, atol=1e-9)
+    np.testing.assert_allclose(np.arctan2(step[:, 1], step[:, 0]) + pose[2], 0.0, atol=1e-9)
+    np.testing.assert_array_equal(out[:, 0, :2], boxes[:, 0, :2])
+    assert not np.shares_memory(out, boxes)
+    # switched off, and wider angle limits
+    np.testing.assert_array_equal(align_to_lanes(boxes, pose, q, GuardConfig(lane_offset=0.0)), boxes)
+    wide = align_to_lanes(boxes, pose, q, GuardConfig(lane_max_angle=70.0))
+    np.testing.assert_allclose(wide[3, :, 4] + pose[2], 0.0, atol=1e-9)
+    with pytest.raises(ValueError, match="lane_min_angle"):
+        GuardConfig(lane_min_angle=50.0)

@@ -9,6 +9,7 @@ import torch
 
 from nmp_sumo.closedloop.loop import LoopConfig, run_closed_loop
 from nmp_sumo.config import get_preset
+from nmp_sumo.hdmap.queries import MapQueries
 from nmp_sumo.hdmap.vector import load_vector_map
 from nmp_sumo.model import NMP
 from nmp_sumo.nets import get_net
@@ -60,7 +61,8 @@ def test_nmp_planner_tiny_random_weights_drives_one_episode(commitment, guard):
         with torch.no_grad():
             model.cls_head[-1].bias.fill_(3.0)
     planner = NMPPlanner(model, preset, TrainConfig(preset="tiny"), num_samples=200,
-                         commitment=commitment, guard=GuardConfig() if guard else None)
+                         commitment=commitment, guard=GuardConfig() if guard else None,
+                         queries=MapQueries(vm) if guard else None)  # the lane alignment too
     res = run_closed_loop(spec, 1, planner, LoopConfig(replan_hz=5.0), steps=40, renderer=renderer)
     assert res.episode.status == "ok" and res.episode.steps == 40
     assert len(res.records) == 15  # 5 Hz over the 3 s after 1 s of history
@@ -70,5 +72,9 @@ def test_nmp_planner_tiny_random_weights_drives_one_episode(commitment, guard):
     t = np.asarray(preset.time.plan_times)
     held = planner.commitment._prev is not None
     assert held == (commitment > 0)
+    if guard:  # the guard remembers the last plan's obstacles (coasting)
+        assert planner._memory._boxes is not None and len(planner._memory._boxes) > 0
     planner.reset()
     assert planner.commitment.penalty(0.0, t, np.zeros(2), 0.0, np.zeros((1, len(t), 2))) is None
+    if guard:  # ... and a new episode starts with none
+        assert planner._memory._boxes is None and len(planner._memory._seen) == 0

@@ -246,6 +246,20 @@ class MapQueries:
         hit = d < 0.5 * self.vm.lane_width[owner] - 1e-6
         return sorted({str(self.vm.lane_ids[i]) for i in owner[hit]})
 
+    def lane_directions_near(self, pts: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The drivable lanes' centre-line segments (junction lanes included) within ``radius``
+        [m] of points ``(K, 2)``: ``(query, direction, distance)``, one entry per (point,
+        segment) pair, ``direction`` the segment's heading [rad] in the direction of travel."""
+        p = np.asarray(pts, dtype=np.float64).reshape(-1, 2)
+        qi, si = self._lane_grid.pairs(p, float(radius))
+        if not len(qi):
+            return qi, np.zeros(0), np.zeros(0)
+        a, b = self._lane_segs[si, 0], self._lane_segs[si, 1]
+        d = point_segment_distance(p[qi], a, b)
+        ok = d <= radius
+        ab = b[ok] - a[ok]
+        return qi[ok], np.arctan2(ab[:, 1], ab[:, 0]), d[ok]
+
     def route_lanes(self, route_edges: Sequence[str]) -> list[str]:
         """Lane ids of the route (every lane of each edge and the junction lanes between them)."""
         return [str(self.vm.lane_ids[i]) for i in route_lane_indices(self.vm, route_edges)]

@@ -26,6 +26,16 @@ step from the one before carries the ego's front-bumper point across, in the lan
 the stop line of a lane whose every signal is red (:meth:`MapQueries.crosses_red_stop_line`,
 the rule of the loss's gamma term; the signal state is the live one the map raster draws).  It
 keeps the ego from creeping over a red line, which a cost with a soft ramp at the line allows.
+
+Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
+the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
+degrees (median heading error 24 / 36 degrees for vehicles 15-35 / 35-60 degrees off the ego's
+heading, README, detection orientation), and its forecasts move them along that wrong heading.  A
+vehicle whose centre is on a lane's centre line drives along that lane, so a detection within
+``lane_offset`` of a centre line whose heading is ``lane_min_angle``-``lane_max_angle`` off the
+closest-aligned such lane is turned onto it, its forecast path turned with it about the present
+centre.  The map is one of the model's own inputs; no ground truth enters.  And a detection the
+detector drops for a frame or two stays an obstacle for a short while (:class:`ObstacleMemory`).
 """
 
 from __future__ import annotations
@@ -45,7 +55,21 @@ class GuardConfig:
     score_threshold: float = 0.3  # detections at least this probable are obstacles
     margin_lon: float = 0.5  # [m] added to the ego box's front and back
     margin_lat: float = 0.3  # [m] added to each side
-    min_move: float = 0.1  # [m] since the last waypoint: less is standing (never at fault)
+    # [m] since the last waypoint: less is standing (never at fault); nuPlan's stopped speed,
+    # 0.05 m/s (closedloop.metrics.STOPPED_SPEED), over the 0.5 s between waypoints: an ego that
+    # creeps faster than that is moving for the at-fault rule, and so for the guard
+    min_move: float = 0.025
+    # align_to_lanes: a detection within lane_offset [m] of a drivable lane's centre line whose
+    # heading is lane_min_angle..lane_max_angle [deg] off it takes the lane's (0: off); below
+    # lane_min_angle the detector is right (median error 0.7 deg for vehicles within 5 deg of
+    # the ego's heading) and a turn would only move the box by the map's own noise
+    lane_offset: float = 1.0
+    lane_min_angle: float = 3.0
+    lane_max_angle: float = 40.0
+    # ObstacleMemory: a detection the detector drops keeps being an obstacle, moved along its last
+    # forecast, for coast_s [s] (0: off) unless a detection within coast_match [m] replaces it
+    coast_s: float = 0.3
+    coast_match: float = 2.0
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -55,6 +79,127 @@ class GuardConfig:
                              f"{self.margin_lat}")
         if not self.min_move >= 0:
             raise ValueError(f"min_move: must be >= 0 [m], got {self.min_move}")
+        if not self.lane_offset >= 0:
+            raise ValueError(f"lane_offset: must be >= 0 [m], got {self.lane_offset}")
+        if not (self.coast_s >= 0 and self.coast_match >= 0):
+            raise ValueError(f"coast_s, coast_match: must be >= 0, got {self.coast_s}, {self.coast_match}")
+        if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
+            raise ValueError(f"lane_min_angle, lane_max_angle: need 0 <= min <= max <= 90 [deg], got "
+                             f"{self.lane_min_angle}, {self.lane_max_angle}")
+
+
+def _to_world(b: np.ndarray, ego_pose) -> np.ndarray:
+    ex, ey, eh = (float(v) for v in ego_pose)
+    c, s = np.cos(eh), np.sin(eh)
+    w = b.copy()
+    w[..., 0] = c * b[..., 0] - s * b[..., 1] + ex
+    w[..., 1] = s * b[..., 0] + c * b[..., 1] + ey
+    w[..., 4] = b[..., 4] + eh
+    return w
+
+
+def _to_ego(w: np.ndarray, ego_pose) -> np.ndarray:
+    ex, ey, eh = (float(v) for v in ego_pose)
+    c, s = np.cos(eh), np.sin(eh)
+    b = w.copy()
+    dx, dy = w[..., 0] - ex, w[..., 1] - ey
+    b[..., 0] = c * dx + s * dy
+    b[..., 1] = -s * dx + c * dy
+    b[..., 4] = w[..., 4] - eh
+    return b
+
+
+def shift_forecast(w: np.ndarray, dt: float, plan_dt: float) -> np.ndarray:
+    """Forecast boxes ``w (D, T, 5)`` (waypoints ``plan_dt`` apart from their t = 0) as seen
+    ``dt >= 0`` [s] later: centres interpolated along the forecast, past its end extrapolated with
+    its last step; heading, length and width those of the waypoint at or before each time."""
+    t_n = w.shape[1]
+    u = (np.arange(t_n) * plan_dt + dt) / plan_dt
+    k = np.minimum(np.floor(u).astype(np.int64), t_n - 2)
+    f = (u - k)[None, :, None]
+    out = w[:, np.minimum(np.floor(u).astype(np.int64), t_n - 1)].copy()
+    out[..., :2] = w[:, k, :2] + f * (w[:, k + 1, :2] - w[:, k, :2])
+    return out
+
+
+class ObstacleMemory:
+    """Coasting, as trackers coast a track through missed frames: the detector drops a vehicle
+    for a frame or two (an askew car stopped ahead, README: closed loop), and a guard that forgets
+    it plans through it.  Each plan's obstacles are kept in the world frame; at the next plan an
+    obstacle no detection replaces (none with its present centre within ``coast_match`` of where
+    the old forecast puts it now) stays one, moved along that forecast, until ``coast_s`` after it
+    was last detected."""
+
+    def __init__(self, cfg: GuardConfig, plan_dt: float) -> None:
+        self.cfg, self.plan_dt = cfg, float(plan_dt)
+        self.reset()
+
+    def reset(self) -> None:
+        self._seen = np.zeros(0)  # (M,) [s] when each remembered obstacle was detected
+        self._boxes = None  # (M, T, 5) world, its forecast from then
+
+    def update(self, now: float, ego_pose, boxes: np.ndarray) -> np.ndarray:
+        """This plan's detections ``boxes (D, T, 5)`` (ego frame at ``ego_pose``), followed by the
+        remembered ones still coasting, as ``(D + C, T, 5)`` in the same frame."""
+        b = np.asarray(boxes, np.float64)
+        if self.cfg.coast_s <= 0:
+            return b
+        keep = np.zeros(0, np.int64)
+        if self._boxes is not None and len(self._seen):
+            age = now - self._seen
+            live = np.nonzero((age > 0) & (age <= self.cfg.coast_s + 1e-9))[0]
+            if len(live):
+                moved = np.concatenate([shift_forecast(self._boxes[i:i + 1], float(age[i]), self.plan_dt)
+                                        for i in live])
+                mb = _to_ego(moved, ego_pose)
+                if len(b):
+                    d = np.hypot(mb[:, None, 0, 0] - b[None, :, 0, 0], mb[:, None, 0, 1] - b[None, :, 0, 1])
+                    live, mb = live[d.min(1) > self.cfg.coast_match], mb[d.min(1) > self.cfg.coast_match]
+                keep = live
+        world = _to_world(b, ego_pose)
+        if len(keep):
+            self._boxes = np.concatenate([world, self._boxes[keep]])
+            self._seen = np.concatenate([np.full(len(b), float(now)), self._seen[keep]])
+            return np.concatenate([b, mb])
+        self._boxes, self._seen = world, np.full(len(b), float(now))
+        return b
+
+
+def align_to_lanes(boxes: np.ndarray, ego_pose, queries, cfg: GuardConfig = GuardConfig()) -> np.ndarray:
+    """Forecast detections ``boxes (D, T, 5)`` in the frame of the ego at ``ego_pose`` (world x,
+    y, heading), each turned onto the lane under it where one fits (module docstring): among the
+    drivable lanes' centre-line segments within ``cfg.lane_offset`` of its present centre, the one
+    closest in direction (as an axis: the detector's heading keeps its sense); if that is
+    ``lane_min_angle``-``lane_max_angle`` off, the headings at every ``t`` and the forecast
+    centres (about the centre at ``t = 0``) turn by the difference.  A new array; ``boxes`` is
+    not changed."""
+    b = np.array(boxes, dtype=np.float64)
+    if b.ndim != 3 or b.shape[-1] != 5:
+        raise ValueError(f"boxes: expected (D, T, 5), got {b.shape}")
+    if len(b) == 0 or cfg.lane_offset <= 0 or cfg.lane_max_angle <= 0:
+        return b
+    ex, ey, eh = (float(v) for v in ego_pose)
+    c, s = np.cos(eh), np.sin(eh)
+    centre = np.stack([c * b[:, 0, 0] - s * b[:, 0, 1] + ex, s * b[:, 0, 0] + c * b[:, 0, 1] + ey], axis=1)
+    qi, direction, _ = queries.lane_directions_near(centre, cfg.lane_offset)
+    if not len(qi):
+        return b
+    delta = (direction - (b[qi, 0, 4] + eh) + 0.5 * np.pi) % np.pi - 0.5 * np.pi  # [-pi/2, pi/2)
+    best = np.full(len(b), np.inf)
+    np.minimum.at(best, qi, np.abs(delta))
+    turn = np.zeros(len(b))
+    pick = np.abs(delta) == best[qi]
+    turn[qi[pick]] = delta[pick]  # ties: equal magnitude; either sign is as close
+    lo, hi = np.radians(cfg.lane_min_angle), np.radians(cfg.lane_max_angle)
+    turn[(best < lo) | (best > hi)] = 0.0
+    k = np.nonzero(turn)[0]
+    if len(k):
+        ct, st = np.cos(turn[k])[:, None], np.sin(turn[k])[:, None]
+        d = b[k, :, :2] - b[k, :1, :2]
+        b[k, :, 0] = b[k, :1, 0] + ct * d[..., 0] - st * d[..., 1]
+        b[k, :, 1] = b[k, :1, 1] + st * d[..., 0] + ct * d[..., 1]
+        b[k, :, 4] += turn[k][:, None]
+    return b
 
 
 def hit_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],

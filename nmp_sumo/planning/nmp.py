@@ -22,7 +22,8 @@ from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
 from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
-from nmp_sumo.planning.guard import GuardConfig, hit_counts, red_line_crossings
+from nmp_sumo.planning.guard import (GuardConfig, ObstacleMemory, align_to_lanes, hit_counts,
+                                     red_line_crossings)
 from nmp_sumo.planning.learned import _Learned
 from nmp_sumo.sampler import plan as sample_and_plan
 from nmp_sumo.train import TrainConfig, load_checkpoint
@@ -65,10 +66,13 @@ class NMPPlanner(_Learned):
                                                                     guard.score_threshold), 0.999))
             # larger than any difference of two learned cost sums (each within +-clip per step)
             self._hit_cost = 2.0 * preset.time.num_plan_steps * float(model.cfg.cost_clip) + 1.0
+            self._memory = ObstacleMemory(guard, preset.time.plan_dt)
 
     def reset(self) -> None:
         self._calls = 0
         self.commitment.reset()
+        if self.guard is not None:
+            self._memory.reset()
 
     def plan(self, inp: PlannerInput) -> PlannedTrajectory:
         self._check(inp)
@@ -80,6 +84,10 @@ class NMPPlanner(_Learned):
                 out = self._fast(x)
                 cost = out.cost[0].contiguous()
                 boxes = decode_detections(out, self.preset.grid, self._det_cfg)[0].boxes
+                pose = (inp.ego.x, inp.ego.y, inp.ego.heading)
+                if self.queries is not None and len(boxes):
+                    boxes = align_to_lanes(boxes, pose, self.queries, self.guard)
+                boxes = self._memory.update(inp.time, pose, boxes)
         self.last_obstacles = 0 if boxes is None else len(boxes)
         seed = int(np.random.SeedSequence([self.seed, self._calls]).generate_state(1)[0])
         self._calls += 1
