@@ -158,6 +158,10 @@ def test_shift_forecast_moves_along_the_forecast_and_past_its_end():
     np.testing.assert_allclose(out[0, :, 0], 4.0 * (T + 0.25))  # the last one extrapolated
     np.testing.assert_allclose(out[0, :, 4], w[0, :, 4])  # the waypoint at or before each time
     np.testing.assert_array_equal(shift_forecast(w, 0.0, 0.5), w)
+    # a whole step on (0.3 / 0.1 is 2.999... in floats): the next waypoint's heading, not this one's
+    np.testing.assert_allclose(shift_forecast(w, 0.3, 0.1)[0, :, 4], w[0, np.minimum(np.arange(len(T)) + 3, len(T) - 1), 4])
+    with pytest.raises(ValueError, match="dt"):
+        shift_forecast(w, -0.1, 0.5)
 
 
 def test_obstacle_memory_coasts_a_dropped_detection_then_forgets_it():

@@ -256,9 +256,9 @@ class MapQueries:
             return qi, np.zeros(0), np.zeros(0)
         a, b = self._lane_segs[si, 0], self._lane_segs[si, 1]
         d = point_segment_distance(p[qi], a, b)
-        ok = d <= radius
-        ab = b[ok] - a[ok]
-        return qi[ok], np.arctan2(ab[:, 1], ab[:, 0]), d[ok]
+        ab = b - a
+        ok = (d <= radius) & (np.hypot(ab[:, 0], ab[:, 1]) > 1e-6)  # a zero-length one has no direction
+        return qi[ok], np.arctan2(ab[ok, 1], ab[ok, 0]), d[ok]
 
     def route_lanes(self, route_edges: Sequence[str]) -> list[str]:
         """Lane ids of the route (every lane of each edge and the junction lanes between them)."""

@@ -113,11 +113,14 @@ def shift_forecast(w: np.ndarray, dt: float, plan_dt: float) -> np.ndarray:
     """Forecast boxes ``w (D, T, 5)`` (waypoints ``plan_dt`` apart from their t = 0) as seen
     ``dt >= 0`` [s] later: centres interpolated along the forecast, past its end extrapolated with
     its last step; heading, length and width those of the waypoint at or before each time."""
+    if not dt >= 0:
+        raise ValueError(f"dt: must be >= 0 [s], got {dt}")
     t_n = w.shape[1]
     u = (np.arange(t_n) * plan_dt + dt) / plan_dt
-    k = np.minimum(np.floor(u).astype(np.int64), t_n - 2)
+    at = np.floor(u + 1e-9).astype(np.int64)  # 0.3 / 0.1 is 2.999...: that is waypoint 3
+    k = np.minimum(at, t_n - 2)
     f = (u - k)[None, :, None]
-    out = w[:, np.minimum(np.floor(u).astype(np.int64), t_n - 1)].copy()
+    out = w[:, np.minimum(at, t_n - 1)].copy()
     out[..., :2] = w[:, k, :2] + f * (w[:, k + 1, :2] - w[:, k, :2])
     return out
 
@@ -128,7 +131,8 @@ class ObstacleMemory:
     it plans through it.  Each plan's obstacles are kept in the world frame; at the next plan an
     obstacle no detection replaces (none with its present centre within ``coast_match`` of where
     the old forecast puts it now) stays one, moved along that forecast, until ``coast_s`` after it
-    was last detected."""
+    was last detected.  A second plan at the same time (age 0) coasts nothing: it sees what the
+    first saw."""
 
     def __init__(self, cfg: GuardConfig, plan_dt: float) -> None:
         self.cfg, self.plan_dt = cfg, float(plan_dt)

@@ -59,7 +59,7 @@ class NMPPlanner(_Learned):
         self._fast = for_inference(model)  # BN folded, channels-last: 1.6x faster on the CPU
         self.guard = guard
         self.queries = queries  # the net's MapQueries: the guard's red-stop-line rule (None: off)
-        self.last_obstacles = 0  # forecast detections the guard kept clear of in the last plan
+        self.last_obstacles = 0  # obstacles the guard kept clear of in the last plan (coasted ones too)
         if guard is not None:
             # as the Manual-cost planner: only detections the guard keeps enter NMS
             self._det_cfg = DetectionConfig(score_threshold=min(max(DetectionConfig.score_threshold,
