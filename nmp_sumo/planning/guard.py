@@ -45,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from nmp_sumo.geometry import sat_boxes
+from nmp_sumo.geometry import ego_to_world, sat_boxes, world_to_ego
 
 
 @dataclass(frozen=True)
@@ -89,23 +89,19 @@ class GuardConfig:
 
 
 def _to_world(b: np.ndarray, ego_pose) -> np.ndarray:
-    ex, ey, eh = (float(v) for v in ego_pose)
-    c, s = np.cos(eh), np.sin(eh)
+    """Boxes ``(..., 5)`` from the frame of the ego at ``ego_pose`` to the world (headings not wrapped)."""
     w = b.copy()
-    w[..., 0] = c * b[..., 0] - s * b[..., 1] + ex
-    w[..., 1] = s * b[..., 0] + c * b[..., 1] + ey
-    w[..., 4] = b[..., 4] + eh
+    w[..., :2] = ego_to_world(b[..., :2], np.asarray(ego_pose[:2], np.float64), float(ego_pose[2]))
+    w[..., 4] = b[..., 4] + float(ego_pose[2])
     return w
 
 
 def _to_ego(w: np.ndarray, ego_pose) -> np.ndarray:
-    ex, ey, eh = (float(v) for v in ego_pose)
-    c, s = np.cos(eh), np.sin(eh)
+    """The inverse of :func:`_to_world` (:func:`~nmp_sumo.geometry.boxes_world_to_ego` for
+    ``(..., 5)``, headings not wrapped)."""
     b = w.copy()
-    dx, dy = w[..., 0] - ex, w[..., 1] - ey
-    b[..., 0] = c * dx + s * dy
-    b[..., 1] = -s * dx + c * dy
-    b[..., 4] = w[..., 4] - eh
+    b[..., :2] = world_to_ego(w[..., :2], np.asarray(ego_pose[:2], np.float64), float(ego_pose[2]))
+    b[..., 4] = w[..., 4] - float(ego_pose[2])
     return b
 
 
@@ -182,10 +178,8 @@ def align_to_lanes(boxes: np.ndarray, ego_pose, queries, cfg: GuardConfig = Guar
         raise ValueError(f"boxes: expected (D, T, 5), got {b.shape}")
     if len(b) == 0 or cfg.lane_offset <= 0 or cfg.lane_max_angle <= 0:
         return b
-    ex, ey, eh = (float(v) for v in ego_pose)
-    c, s = np.cos(eh), np.sin(eh)
-    centre = np.stack([c * b[:, 0, 0] - s * b[:, 0, 1] + ex, s * b[:, 0, 0] + c * b[:, 0, 1] + ey], axis=1)
-    qi, direction, _ = queries.lane_directions_near(centre, cfg.lane_offset)
+    eh = float(ego_pose[2])
+    qi, direction, _ = queries.lane_directions_near(_to_world(b[:, 0], ego_pose)[:, :2], cfg.lane_offset)
     if not len(qi):
         return b
     delta = (direction - (b[qi, 0, 4] + eh) + 0.5 * np.pi) % np.pi - 0.5 * np.pi  # [-pi/2, pi/2)

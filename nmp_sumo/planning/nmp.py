@@ -76,6 +76,7 @@ class NMPPlanner(_Learned):
 
     def plan(self, inp: PlannerInput) -> PlannedTrajectory:
         self._check(inp)
+        pose = (inp.ego.x, inp.ego.y, inp.ego.heading)
         with torch.no_grad():
             x = self._inputs(inp).contiguous(memory_format=torch.channels_last)
             if self.guard is None:
@@ -84,8 +85,7 @@ class NMPPlanner(_Learned):
                 out = self._fast(x)
                 cost = out.cost[0].contiguous()
                 boxes = decode_detections(out, self.preset.grid, self._det_cfg)[0].boxes
-                pose = (inp.ego.x, inp.ego.y, inp.ego.heading)
-                if self.queries is not None and len(boxes):
+                if self.queries is not None:
                     boxes = align_to_lanes(boxes, pose, self.queries, self.guard)
                 boxes = self._memory.update(inp.time, pose, boxes)
         self.last_obstacles = 0 if boxes is None else len(boxes)
@@ -101,8 +101,7 @@ class NMPPlanner(_Learned):
             if len(boxes):
                 hits += hit_counts(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), boxes, self.guard)
             if self.queries is not None and inp.world is not None:
-                hits += red_line_crossings(cands.xy, cands.heading, inp.ego.length,
-                                           (inp.ego.x, inp.ego.y, inp.ego.heading), self.queries,
+                hits += red_line_crossings(cands.xy, cands.heading, inp.ego.length, pose, self.queries,
                                            inp.world.signals)
             if not hits.any():
                 return e
