@@ -159,9 +159,15 @@ def sat_boxes(ax, ay, al, aw, ah, bx, by, bl, bw, bh, margin):
     cj = np.empty((4, 2))
     box_corners_into(ax, ay, al, aw, ah, ci)
     box_corners_into(bx, by, bl, bw, bh, cj)
+    return sat_corners(ci, np.cos(ah), np.sin(ah), cj, np.cos(bh), np.sin(bh), margin)
+
+
+@njit(cache=True)
+def sat_corners(ci, ca, sa, cj, cb, sb, margin):
+    """:func:`sat_boxes` of two boxes given as their corners ``(4, 2)`` (:func:`box_corners_into`)
+    and the cosine and sine of their headings, for callers that test one box against many."""
     for k in range(4):
-        h = ah if k < 2 else bh
-        c, s = np.cos(h), np.sin(h)
+        c, s = (ca, sa) if k < 2 else (cb, sb)
         ux, uy = (c, s) if k % 2 == 0 else (-s, c)
         amin = bmin = np.inf
         amax = bmax = -np.inf

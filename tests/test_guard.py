@@ -162,6 +162,12 @@ def test_shift_forecast_moves_along_the_forecast_and_past_its_end():
     np.testing.assert_allclose(shift_forecast(w, 0.3, 0.1)[0, :, 4], w[0, np.minimum(np.arange(len(T)) + 3, len(T) - 1), 4])
     with pytest.raises(ValueError, match="dt"):
         shift_forecast(w, -0.1, 0.5)
+    # one dt per box: each row as if shifted alone
+    two = np.concatenate([w, w + 1.0])
+    np.testing.assert_array_equal(shift_forecast(two, np.array([0.25, 0.1]), 0.5),
+                                  np.concatenate([shift_forecast(w, 0.25, 0.5), shift_forecast(w + 1.0, 0.1, 0.5)]))
+    with pytest.raises(ValueError, match="dt"):
+        shift_forecast(two, np.array([0.1, -0.1]), 0.5)
 
 
 def test_obstacle_memory_coasts_a_dropped_detection_then_forgets_it():

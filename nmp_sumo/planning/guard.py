@@ -45,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from nmp_sumo.geometry import ego_to_world, sat_boxes, world_to_ego
+from nmp_sumo.geometry import box_corners_into, ego_to_world, sat_corners, world_to_ego
 
 
 @dataclass(frozen=True)
@@ -105,19 +105,22 @@ def _to_ego(w: np.ndarray, ego_pose) -> np.ndarray:
     return b
 
 
-def shift_forecast(w: np.ndarray, dt: float, plan_dt: float) -> np.ndarray:
+def shift_forecast(w: np.ndarray, dt, plan_dt: float) -> np.ndarray:
     """Forecast boxes ``w (D, T, 5)`` (waypoints ``plan_dt`` apart from their t = 0) as seen
-    ``dt >= 0`` [s] later: centres interpolated along the forecast, past its end extrapolated with
-    its last step; heading, length and width those of the waypoint at or before each time."""
-    if not dt >= 0:
-        raise ValueError(f"dt: must be >= 0 [s], got {dt}")
+    ``dt >= 0`` [s] later (one for all, or ``(D,)``, one each): centres interpolated along the
+    forecast, past its end extrapolated with its last step; heading, length and width those of the
+    waypoint at or before each time."""
+    dt = np.broadcast_to(np.asarray(dt, np.float64), (len(w),))
+    if not (dt >= 0).all():
+        raise ValueError(f"dt: must be >= 0 [s], got {dt.min()}")
     t_n = w.shape[1]
-    u = (np.arange(t_n) * plan_dt + dt) / plan_dt
+    u = (np.arange(t_n)[None] * plan_dt + dt[:, None]) / plan_dt  # (D, T)
     at = np.floor(u + 1e-9).astype(np.int64)  # 0.3 / 0.1 is 2.999...: that is waypoint 3
     k = np.minimum(at, t_n - 2)
-    f = (u - k)[None, :, None]
-    out = w[:, np.minimum(at, t_n - 1)].copy()
-    out[..., :2] = w[:, k, :2] + f * (w[:, k + 1, :2] - w[:, k, :2])
+    f = (u - k)[..., None]
+    row = np.arange(len(w))[:, None]
+    out = w[row, np.minimum(at, t_n - 1)].copy()
+    out[..., :2] = w[row, k, :2] + f * (w[row, k + 1, :2] - w[row, k, :2])
     return out
 
 
@@ -149,12 +152,11 @@ class ObstacleMemory:
             age = now - self._seen
             live = np.nonzero((age > 0) & (age <= self.cfg.coast_s + 1e-9))[0]
             if len(live):
-                moved = np.concatenate([shift_forecast(self._boxes[i:i + 1], float(age[i]), self.plan_dt)
-                                        for i in live])
-                mb = _to_ego(moved, ego_pose)
+                mb = _to_ego(shift_forecast(self._boxes[live], age[live], self.plan_dt), ego_pose)
                 if len(b):
                     d = np.hypot(mb[:, None, 0, 0] - b[None, :, 0, 0], mb[:, None, 0, 1] - b[None, :, 0, 1])
-                    live, mb = live[d.min(1) > self.cfg.coast_match], mb[d.min(1) > self.cfg.coast_match]
+                    unmatched = d.min(1) > self.cfg.coast_match
+                    live, mb = live[unmatched], mb[unmatched]
                 keep = live
         world = _to_world(b, ego_pose)
         if len(keep):
@@ -224,6 +226,16 @@ def _hit_kernel(xy, heading, length, width, boxes, min_move):
     n, t_n = heading.shape
     d = boxes.shape[0]
     r_ego = 0.5 * np.sqrt(length * length + width * width)
+    # each box's corners, axes and reach (r_ego + its bounding radius) once, not per candidate
+    corners = np.empty((d, t_n, 4, 2))
+    cos_b, sin_b, reach = np.empty((d, t_n)), np.empty((d, t_n)), np.empty((d, t_n))
+    for k in range(d):
+        for t in range(1, t_n):
+            box_corners_into(boxes[k, t, 0], boxes[k, t, 1], boxes[k, t, 2], boxes[k, t, 3], boxes[k, t, 4],
+                             corners[k, t])
+            cos_b[k, t], sin_b[k, t] = np.cos(boxes[k, t, 4]), np.sin(boxes[k, t, 4])
+            reach[k, t] = r_ego + 0.5 * np.sqrt(boxes[k, t, 2] ** 2 + boxes[k, t, 3] ** 2)
+    ego = np.empty((4, 2))
     out = np.zeros(n, np.int64)
     for i in range(n):
         for t in range(1, t_n):
@@ -231,13 +243,16 @@ def _hit_kernel(xy, heading, length, width, boxes, min_move):
             mx, my = x - xy[i, t - 1, 0], y - xy[i, t - 1, 1]
             if mx * mx + my * my < min_move * min_move:
                 continue  # standing
+            ready = False  # the ego's corners at (i, t), made when a box first comes near
             for k in range(d):
                 dx, dy = boxes[k, t, 0] - x, boxes[k, t, 1] - y
-                rr = r_ego + 0.5 * np.sqrt(boxes[k, t, 2] ** 2 + boxes[k, t, 3] ** 2)
-                if dx * dx + dy * dy >= rr * rr:
+                if dx * dx + dy * dy >= reach[k, t] * reach[k, t]:
                     continue
-                if sat_boxes(x, y, length, width, heading[i, t], boxes[k, t, 0], boxes[k, t, 1],
-                             boxes[k, t, 2], boxes[k, t, 3], boxes[k, t, 4], 0.0):
+                if not ready:
+                    box_corners_into(x, y, length, width, heading[i, t], ego)
+                    ca, sa = np.cos(heading[i, t]), np.sin(heading[i, t])
+                    ready = True
+                if sat_corners(ego, ca, sa, corners[k, t], cos_b[k, t], sin_b[k, t], 0.0):
                     out[i] += 1
                     break
     return out
