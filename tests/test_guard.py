@@ -199,3 +199,144 @@ def test_obstacle_memory_coasts_a_dropped_detection_then_forgets_it():
     off = ObstacleMemory(GuardConfig(coast_s=0.0), 0.5)
     off.update(5.0, (0.0, 0.0, 0.0), car)
     assert off.update(5.1, (0.0, 0.0, 0.0), none).shape == (0, len(T), 5)
+
+
+def test_lidar_points_are_the_other_vehicles_surfaces_not_the_road():
+    from nmp_sumo.lidar.raycast import cast_sweep
+    from nmp_sumo.lidar.sweeps import voxelize
+    from nmp_sumo.planning.guard import lidar_points
+    from nmp_sumo.sensors import lidar_for_preset
+
+    p = get_preset("cpu")
+    g, cfg = p.grid, lidar_for_preset(p)
+    pose = (100.0, 50.0, 0.4)  # the ego in the world; a car 12 m ahead of it, turned 0.3 rad
+    ahead = np.array([100.0 + 12 * np.cos(0.4) - 0.5 * np.sin(0.4), 50.0 + 12 * np.sin(0.4) + 0.5 * np.cos(0.4)])
+    boxes = np.array([[*pose[:2], 4.5, 1.8, pose[2]], [*ahead, 4.5, 1.8, 0.7]])
+    sw = cast_sweep(boxes, np.array([1.5, 1.5]), pose, cfg, seed=0, exclude=0)
+    occ = voxelize([(sw.points, pose)], pose, g, cfg, num_sweeps=1)
+    pts = lidar_points(occ, g, cfg.mount_height, 0.3)
+    assert len(pts) >= 5
+    # every cell is on the car (ego frame: centre (12, 0.5), heading 0.3): within a cell's half
+    # diagonal of its box
+    d = pts - np.array([12.0, 0.5])
+    lx, ly = np.cos(0.3) * d[:, 0] + np.sin(0.3) * d[:, 1], -np.sin(0.3) * d[:, 0] + np.cos(0.3) * d[:, 1]
+    out = np.hypot(np.maximum(np.abs(lx) - 2.25, 0), np.maximum(np.abs(ly) - 0.9, 0))
+    assert out.max() <= 0.5 * np.sqrt(2) * g.voxel + 0.05
+    # the ground's returns fill the lowest bin (0.27 m below to 0.33 m above the ground) all
+    # around; taken from below the ground up, they are points too
+    assert occ[0].sum() > 20 * len(pts)
+    assert len(lidar_points(occ, g, cfg.mount_height, -0.5)) >= occ[0].sum()
+    with pytest.raises(ValueError, match="occupancy"):
+        lidar_points(occ[:, :10], g, cfg.mount_height, 0.3)
+
+
+def test_lidar_hits_charge_driving_into_a_return_not_standing_beside_one():
+    from nmp_sumo.planning.guard import lidar_hits
+
+    rear = np.array([[5.0, 0.0]])  # the rear of a car ahead; the inflated ego reaches x = 2.75
+    cfg = GuardConfig()  # margins 0.5 / 0.3, the first waypoint (0.5 s) only
+    cands = [_straight(v) for v in (0.0, 4.0, 5.0)]
+    xy, h = np.stack([c[0] for c in cands]), np.stack([c[1] for c in cands])
+    assert lidar_hits(xy, h, EGO, rear, cfg).tolist() == [0, 0, 1]  # 2.75 + 0.5 v >= 5 from v = 4.5
+    # more waypoints: at 1 m/s the front reaches it at 2.5 and 3.0 s
+    slow = _straight(1.0)
+    assert lidar_hits(slow[0][None], slow[1][None], EGO, rear, GuardConfig(lidar_steps=6)).tolist() == [2]
+    assert lidar_hits(slow[0][None], slow[1][None], EGO, rear, GuardConfig(lidar_steps=100)).tolist() == [2]
+    assert lidar_hits(xy, h, EGO, rear, GuardConfig(lidar_steps=0)).tolist() == [0, 0, 0]
+    assert lidar_hits(xy, h, EGO, np.zeros((0, 2)), cfg).tolist() == [0, 0, 0]
+    # a car standing beside the ego within the side margin (1.1 m from the centre line, 0.2 m
+    # from its side) does not hold it: driving on past it is free, only touching it counts
+    side = np.array([[0.0, 1.1]])
+    on, _ = _straight(1.0)
+    drift = on.copy()
+    drift[:, 1] = 0.6 * T  # 0.3 m towards it by t = 0.5: its side at 1.2 m
+    assert lidar_hits(np.stack([on, drift]), np.zeros((2, len(T))), EGO, side, cfg).tolist() == [0, 1]
+    # the same return 0.2 m clear of the margin is one the ego may not drive into
+    assert lidar_hits(drift[None], np.zeros((1, len(T))), EGO, np.array([[0.0, 1.25]]), cfg).tolist() == [1]
+
+
+def test_lidar_hits_equal_a_plain_loop_over_candidates_waypoints_and_points():
+    from nmp_sumo.planning.guard import lidar_hits
+
+    rng = np.random.default_rng(7)
+    n, cfg = 300, GuardConfig(lidar_steps=3)
+    v = rng.uniform(0, 12, n)
+    yaw = rng.uniform(-0.3, 0.3, n)
+    xy = np.stack([v[:, None] * T * np.cos(yaw[:, None] * T), v[:, None] * T * np.sin(yaw[:, None] * T)], -1)
+    h = yaw[:, None] * T * 2
+    pts = rng.uniform([-8, -5], [25, 5], (60, 2))
+    got = lidar_hits(xy, h, EGO, pts, cfg)
+    hl, hw = EGO[0] / 2, EGO[1] / 2
+    ml, mw = hl + cfg.margin_lon, hw + cfg.margin_lat
+
+    def local(p, x, y, a):
+        d = p - np.array([x, y])
+        return np.cos(a) * d[0] + np.sin(a) * d[1], -np.sin(a) * d[0] + np.cos(a) * d[1]
+
+    want = np.zeros(n, np.int64)
+    for i in range(n):
+        for t in range(1, 4):
+            if np.hypot(*(xy[i, t] - xy[i, t - 1])) < cfg.min_move:
+                continue
+            for p in pts:
+                near = abs(p[0]) <= ml and abs(p[1]) <= mw
+                lx, ly = local(p, xy[i, t, 0], xy[i, t, 1], h[i, t])
+                if (abs(lx) <= hl and abs(ly) <= hw) if near else (abs(lx) <= ml and abs(ly) <= mw):
+                    want[i] += 1
+                    break
+    np.testing.assert_array_equal(got, want)
+    assert 0 < (got > 0).sum() < n
+
+
+def _wall_input(preset, x: float, speed: float):
+    """A PlannerInput for the tiny preset: the ego at the origin at ``speed``, and LiDAR returns
+    across its lane in the cell row whose centre is ``x`` m ahead (height bin 1: above the ground)."""
+    from nmp_sumo.planning.base import PlannerInput
+    from nmp_sumo.sensors import MAP_CHANNELS
+    from nmp_sumo.state import EgoState
+
+    g = preset.grid
+    inputs = np.zeros((g.Z * preset.time.num_sweeps + MAP_CHANNELS, g.H, g.W), np.uint8)
+    if x is not None:
+        r = int(round((g.x_max - x) / g.voxel - 0.5))
+        assert abs(g.x_max - (r + 0.5) * g.voxel - x) < 1e-9
+        c = np.abs(g.y_max - (np.arange(g.W) + 0.5) * g.voxel) < 2.0
+        inputs[1, r, c] = 1
+    ego = EgoState("ego", 0.0, 0.0, 0.0, speed, 0.0, 0.0, 0.0, 4.5, 1.8, "E_0", ("E",), 0, "external")
+    hist = np.column_stack([speed * (np.arange(-10, 1) * 0.1), np.zeros(11), np.zeros(11)])
+    return PlannerInput(time=10.0, ego=ego, world=None, route_edges=("E",), history=hist, inputs=inputs)
+
+
+def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_return():
+    from nmp_sumo.model import NMP
+    from nmp_sumo.planning.nmp import NMPPlanner
+    from nmp_sumo.sensors import MAP_CHANNELS
+    from nmp_sumo.train import TrainConfig
+
+    preset = get_preset("tiny")
+    torch.manual_seed(0)
+    model = NMP(preset, preset.grid.Z * preset.time.num_sweeps + MAP_CHANNELS)
+    with torch.no_grad():
+        model.cls_head[-1].bias.fill_(-20.0)  # no detections: the LiDAR returns are the only obstacle
+    # at 10 m/s the sampler's -5 m/s^2 covers 4.375 m in 0.5 s and -8 m/s^2 4.0 m: the inflated
+    # front (2.75 m ahead of the centre) reaches 7.125 / 6.75 m, and the returns are at 6.8 m
+    reach5, reach8 = 10 * 0.5 - 2.5 * 0.25, 10 * 0.5 - 4.0 * 0.25
+
+    def first_step(guard, x):
+        pl = NMPPlanner(model, preset, TrainConfig(preset="tiny"), num_samples=300, guard=guard)
+        out = pl.plan(_wall_input(preset, x, 10.0))
+        return float(np.hypot(*out.xy[1])), pl.last_emergency
+
+    d, emergency = first_step(GuardConfig(), 6.8)
+    assert emergency and reach8 - 0.01 <= d < reach5 - 0.2  # harder than -5 m/s^2, no harder than -8 (a chord: 0.01)
+    d, emergency = first_step(GuardConfig(emergency_decel=0.0), 6.8)  # off: the sampler's hardest is the best
+    assert not emergency and d >= reach5 - 0.01
+    d, emergency = first_step(GuardConfig(), None)  # nothing ahead: the sampler's plan, untouched
+    assert not emergency and d > reach5
+    # a wall no brake can clear: hitting less is not possible, so no emergency plan either
+    d, emergency = first_step(GuardConfig(), 4.4)
+    assert not emergency
+    for bad in (dict(emergency_decel=-1.0), dict(emergency_samples=0), dict(lidar_steps=-1),
+                dict(lidar_steps=1.5), dict(lidar_min_height=-0.1)):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            GuardConfig(**bad)

@@ -70,6 +70,16 @@ class GuardConfig:
     # forecast, for coast_s [s] (0: off) unless a detection within coast_match [m] replaces it
     coast_s: float = 0.3
     coast_match: float = 2.0
+    # lidar_hits: the waypoints t = 1..lidar_steps (0: off) at which the ego's inflated box may not
+    # take in a return of the current LiDAR sweep from at least lidar_min_height [m] above the
+    # ground (the returns stand still: 1 = the first 0.5 s, less than the gap a car ahead keeps)
+    lidar_steps: int = 1
+    lidar_min_height: float = 0.3
+    # emergency braking: when the chosen plan still hits, emergency_samples candidates braking
+    # harder than the sampler's -5 m/s^2, down to emergency_decel [m/s^2] (the tracker's
+    # max_decel; 0: off), are scored the same way, and the best is taken if it hits less
+    emergency_decel: float = 8.0
+    emergency_samples: int = 2000
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -83,6 +93,14 @@ class GuardConfig:
             raise ValueError(f"lane_offset: must be >= 0 [m], got {self.lane_offset}")
         if not (self.coast_s >= 0 and self.coast_match >= 0):
             raise ValueError(f"coast_s, coast_match: must be >= 0, got {self.coast_s}, {self.coast_match}")
+        if not (isinstance(self.lidar_steps, int) and self.lidar_steps >= 0):
+            raise ValueError(f"lidar_steps: must be an integer >= 0 (waypoints), got {self.lidar_steps!r}")
+        if not self.emergency_decel >= 0:
+            raise ValueError(f"emergency_decel: must be >= 0 [m/s^2], got {self.emergency_decel}")
+        if not (isinstance(self.emergency_samples, int) and self.emergency_samples >= 1):
+            raise ValueError(f"emergency_samples: must be an integer >= 1, got {self.emergency_samples!r}")
+        if not self.lidar_min_height >= 0:
+            raise ValueError(f"lidar_min_height: must be >= 0 [m], got {self.lidar_min_height}")
         if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
             raise ValueError(f"lane_min_angle, lane_max_angle: need 0 <= min <= max <= 90 [deg], got "
                              f"{self.lane_min_angle}, {self.lane_max_angle}")
@@ -253,6 +271,74 @@ def _hit_kernel(xy, heading, length, width, boxes, min_move):
                     ca, sa = np.cos(heading[i, t]), np.sin(heading[i, t])
                     ready = True
                 if sat_corners(ego, ca, sa, corners[k, t], cos_b[k, t], sin_b[k, t], 0.0):
+                    out[i] += 1
+                    break
+    return out
+
+
+def lidar_points(occupancy: np.ndarray, grid, mount_height: float, min_height: float) -> np.ndarray:
+    """``(P, 2)`` ego-frame centres [m] of the BEV cells where the current sweep's occupancy
+    ``(Z, H, W)`` (the model input's first ``Z`` channels; z in the sensor frame) has a return in a
+    height bin that starts at least ``min_height`` above the ground, which is ``mount_height``
+    below the sensor: the other vehicles' surfaces, not the road."""
+    occ = np.asarray(occupancy)
+    if occ.ndim != 3 or occ.shape != (grid.Z, grid.H, grid.W):
+        raise ValueError(f"occupancy: expected (Z, H, W) = {(grid.Z, grid.H, grid.W)}, got {occ.shape}")
+    # first bin whose bottom, z_min + k z_voxel, is at least min_height above the ground
+    k0 = int(np.ceil((min_height - mount_height - grid.z_min) / grid.z_voxel - 1e-9))
+    k0 = min(max(k0, 0), grid.Z)
+    r, c = np.nonzero(occ[k0:].any(0))
+    return np.stack([grid.x_max - (r + 0.5) * grid.voxel, grid.y_max - (c + 0.5) * grid.voxel],
+                    axis=1).astype(np.float64)
+
+
+def lidar_hits(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
+               points: np.ndarray, cfg: GuardConfig = GuardConfig()) -> np.ndarray:
+    """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` (ego frame), the number
+    of waypoints ``t = 1 .. cfg.lidar_steps`` where the ego, having moved since ``t - 1``, takes
+    into its inflated box one of the LiDAR returns ``points (P, 2)`` (ego frame, held still).
+
+    A return already inside the inflated box at ``t = 0`` (a car standing beside the ego within
+    the margin) counts only where the ego would touch it (its box, not inflated), so that one
+    cannot hold the ego, only stop it driving into it."""
+    xy = np.ascontiguousarray(xy, np.float64)
+    heading = np.ascontiguousarray(heading, np.float64)
+    steps = min(int(cfg.lidar_steps), xy.shape[1] - 1)
+    p = np.asarray(points, np.float64).reshape(-1, 2)
+    if steps <= 0 or len(p) == 0 or len(xy) == 0:
+        return np.zeros(len(xy), np.int64)
+    hl, hw = 0.5 * float(ego_size[0]), 0.5 * float(ego_size[1])
+    ml, mw = hl + cfg.margin_lon, hw + cfg.margin_lat
+    reach = float(np.abs(xy[:, 1:steps + 1]).max()) * np.sqrt(2.0) + np.hypot(ml, mw)  # an upper bound
+    p = np.ascontiguousarray(p[np.hypot(p[:, 0], p[:, 1]) <= reach])
+    if len(p) == 0:
+        return np.zeros(len(xy), np.int64)
+    near = (np.abs(p[:, 0]) <= ml) & (np.abs(p[:, 1]) <= mw)  # inside the inflated box now
+    return _lidar_kernel(xy, heading, steps, hl, hw, ml, mw, p, near, cfg.min_move)
+
+
+@njit(cache=True)
+def _lidar_kernel(xy, heading, steps, hl, hw, ml, mw, p, near, min_move):
+    n = xy.shape[0]
+    r2 = ml * ml + mw * mw
+    out = np.zeros(n, np.int64)
+    for i in range(n):
+        for t in range(1, steps + 1):
+            x, y = xy[i, t, 0], xy[i, t, 1]
+            mx, my = x - xy[i, t - 1, 0], y - xy[i, t - 1, 1]
+            if mx * mx + my * my < min_move * min_move:
+                continue  # standing
+            c, s = np.cos(heading[i, t]), np.sin(heading[i, t])
+            for k in range(p.shape[0]):
+                dx, dy = p[k, 0] - x, p[k, 1] - y
+                if dx * dx + dy * dy > r2:
+                    continue
+                lx, ly = c * dx + s * dy, -s * dx + c * dy  # in the ego's box frame at t
+                if near[k]:
+                    inside = abs(lx) <= hl and abs(ly) <= hw
+                else:
+                    inside = abs(lx) <= ml and abs(ly) <= mw
+                if inside:
                     out[i] += 1
                     break
     return out

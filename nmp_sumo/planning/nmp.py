@@ -11,6 +11,7 @@ that drive into the model's own forecast detections lose; ``guard=None`` is the 
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -23,9 +24,11 @@ from nmp_sumo.model import for_inference
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.planning.guard import (GuardConfig, ObstacleMemory, align_to_lanes, hit_counts,
-                                     red_line_crossings)
+                                     lidar_hits, lidar_points, red_line_crossings)
 from nmp_sumo.planning.learned import _Learned
+from nmp_sumo.sampler import SamplerConfig
 from nmp_sumo.sampler import plan as sample_and_plan
+from nmp_sumo.sensors import lidar_for_preset
 from nmp_sumo.train import TrainConfig, load_checkpoint
 
 
@@ -67,6 +70,11 @@ class NMPPlanner(_Learned):
             # larger than any difference of two learned cost sums (each within +-clip per step)
             self._hit_cost = 2.0 * preset.time.num_plan_steps * float(model.cfg.cost_clip) + 1.0
             self._memory = ObstacleMemory(guard, preset.time.plan_dt)
+            self._mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
+            base = SamplerConfig()
+            self._emergency_cfg = dataclasses.replace(
+                base, min_accel=-max(guard.emergency_decel, -base.min_accel), max_accel=base.min_accel)
+        self.last_emergency = False  # the last plan is an emergency brake (GuardConfig.emergency_decel)
 
     def reset(self) -> None:
         self._calls = 0
@@ -88,18 +96,28 @@ class NMPPlanner(_Learned):
                 if self.queries is not None:
                     boxes = align_to_lanes(boxes, pose, self.queries, self.guard)
                 boxes = self._memory.update(inp.time, pose, boxes)
+        points = None
+        if self.guard is not None and self.guard.lidar_steps > 0:
+            g = self.preset.grid  # the current sweep: the input's first Z channels
+            points = lidar_points(np.asarray(inp.inputs)[:g.Z], g, self._mount_height,
+                                  self.guard.lidar_min_height)
         self.last_obstacles = 0 if boxes is None else len(boxes)
         seed = int(np.random.SeedSequence([self.seed, self._calls]).generate_state(1)[0])
         self._calls += 1
         commit = self.commitment.for_input(inp, self.preset.time)
+
+        last_hits = {}
 
         def extra(cands):
             e = commit(cands)
             if self.guard is None:
                 return e
             hits = np.zeros(len(cands), np.int64)
+            last_hits["hits"] = hits
             if len(boxes):
                 hits += hit_counts(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), boxes, self.guard)
+            if points is not None and len(points):
+                hits += lidar_hits(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), points, self.guard)
             if self.queries is not None and inp.world is not None:
                 hits += red_line_crossings(cands.xy, cands.heading, inp.ego.length, pose, self.queries,
                                            inp.world.signals)
@@ -108,8 +126,19 @@ class NMPPlanner(_Learned):
             g = (self._hit_cost * hits).astype(np.float32)
             return g if e is None else g + e
 
-        p = sample_and_plan(cost, max(0.0, inp.ego.speed), inp.ego.curvature, self.preset.grid,
-                            self.preset.time, self.num_samples, seed, extra_cost=extra)
+        v0 = max(0.0, inp.ego.speed)
+        p = sample_and_plan(cost, v0, inp.ego.curvature, self.preset.grid, self.preset.time,
+                            self.num_samples, seed, extra_cost=extra)
+        self.last_emergency = False
+        if self.guard is not None and self.guard.emergency_decel > 0 and last_hits["hits"][p.index] > 0:
+            # no candidate in the sampler's envelope keeps clear: brake harder than it samples
+            # (down to the tracker's limit), if that hits less
+            first = int(last_hits["hits"][p.index])
+            hard = sample_and_plan(cost, v0, inp.ego.curvature, self.preset.grid, self.preset.time,
+                                   self.guard.emergency_samples, seed ^ 0x5EED, self._emergency_cfg,
+                                   extra_cost=extra)
+            if int(last_hits["hits"][hard.index]) < first:
+                p, self.last_emergency = hard, True
         out = self._world(inp, p.xy, cost.cpu().numpy())
         self.commitment.remember(inp.time, out.t, out.xy)
         return out
