@@ -80,6 +80,37 @@ def test_bad_plans_fall_back_to_braking_and_the_episode_is_scored(planner, reaso
     assert 0.0 < m.route_completion < 1.0 and m.collisions == 0
 
 
+class _EmergencyEveryOther(Planner):
+    """Brakes to a stop straight ahead, and calls every other such plan an emergency brake."""
+
+    name = "emergency"
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def plan(self, inp: PlannerInput) -> PlannedTrajectory:
+        from nmp_sumo.planning.fallback import brake_to_stop
+        self.calls += 1
+        p = brake_to_stop(inp, "")
+        return PlannedTrajectory(p.t, p.xy, emergency=self.calls % 2 == 0)
+
+
+def test_emergency_brakes_are_counted_per_episode_and_summed_per_suite():
+    from nmp_sumo.closedloop.suites import aggregate
+
+    spec = spec_for_scenario("priority_yield", 2)
+    planner = _EmergencyEveryOther()
+    res = run_closed_loop(spec, 2, planner, LoopConfig(replan_hz=5.0), steps=40)
+    assert res.planning_failures == 0 and planner.calls == len(res.records) >= 10
+    assert res.emergency_brakes == planner.calls // 2
+    # a fallback plan is a failure, never an emergency brake
+    nan = run_closed_loop(spec, 2, _NaNPlanner(), LoopConfig(replan_hz=5.0), steps=30)
+    assert nan.planning_failures == len(nan.records) and nan.emergency_brakes == 0
+    eps = [{"planner": "nmp", "suite": "s", "seed": i, "status": "ok", "metrics": m}
+           for i, m in enumerate([{"emergency_brakes": 2}, {"emergency_brakes": 1}, {}])]
+    assert aggregate(eps)["nmp"]["s"]["emergency_brakes"] == 3  # an older episode without it adds none
+
+
 def _straight_session(straight_net, straight_types) -> Session:
     return Session(SumoInputs(net=straight_net, routes=(straight_types,)), seed=1)
 

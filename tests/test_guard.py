@@ -325,6 +325,7 @@ def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_retu
     def first_step(guard, x):
         pl = NMPPlanner(model, preset, TrainConfig(preset="tiny"), num_samples=300, guard=guard)
         out = pl.plan(_wall_input(preset, x, 10.0))
+        assert out.emergency == pl.last_emergency  # the loop counts it (PlanRecord.emergency)
         return float(np.hypot(*out.xy[1])), pl.last_emergency
 
     d, emergency = first_step(GuardConfig(), 6.8)

@@ -65,6 +65,7 @@ class PlanRecord:
     fallback: bool
     reason: str  # why the fallback was taken ('' when the plan was used)
     latency: float  # [s] wall time of the planner call
+    emergency: bool = False  # the plan used was an emergency brake (PlannedTrajectory.emergency)
 
 
 def check_plan(plan: PlannedTrajectory, inp: PlannerInput, cfg: LoopConfig) -> str:
@@ -141,7 +142,8 @@ class ClosedLoop:
         else:
             session.command_ego(Trajectory(st.time + np.asarray(plan.t, dtype=np.float64),
                                            np.asarray(plan.xy, dtype=np.float64)))
-        self.records.append(PlanRecord(st.time, bool(reason), reason, latency))
+        self.records.append(PlanRecord(st.time, bool(reason), reason, latency,
+                                       not reason and bool(getattr(plan, "emergency", False))))
         if self.on_plan is not None:
             self.on_plan(st, plan)
 
@@ -168,6 +170,11 @@ class LoopResult:
     @property
     def planning_failures(self) -> int:
         return sum(r.fallback for r in self.records)
+
+    @property
+    def emergency_brakes(self) -> int:
+        """Planner calls whose plan, used, was an emergency brake."""
+        return sum(r.emergency for r in self.records)
 
 
 def run_closed_loop(spec: EpisodeSpec, seed: int, planner: Planner | None, cfg: LoopConfig = LoopConfig(),

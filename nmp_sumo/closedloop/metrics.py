@@ -354,6 +354,7 @@ class EpisodeMetrics:
     comfortable: bool = True
     duration: float = 0.0  # [s] simulated from the ego's first step
     planning_failures: int = 0  # fallback steps (closed loop only)
+    emergency_brakes: int = 0  # planner calls that braked harder than the planner samples (nmp's guard)
     plan_latency_ms: float = float("nan")  # mean planner wall time per call
     driving_score: float = 0.0  # [0, 100]
     cls: float = 0.0  # [0, 1]

@@ -37,13 +37,17 @@ class PlannerInput:
 class PlannedTrajectory:
     """The plan: ``xy (T, 2)`` world-frame box-centre positions at relative times ``t (T,)``
     [s] (``t[0] = 0`` is now).  ``cost_volume (T, H, W)`` is set by cost-volume planners (NMP,
-    manual cost) for pictures; ``fallback`` marks a brake-to-stop plan made after a failure."""
+    manual cost) for pictures; ``fallback`` marks a brake-to-stop plan made after a failure, ``emergency`` a plan braking
+    harder than the planner's own envelope."""
 
     t: np.ndarray
     xy: np.ndarray
     cost_volume: np.ndarray | None = None
     fallback: bool = False
     reason: str = ""
+    # an emergency brake: the plan brakes harder than the planner samples, because nothing it
+    # samples keeps clear of an obstacle (NMP's guard, GuardConfig.emergency_decel)
+    emergency: bool = False
 
     def is_valid(self) -> bool:
         t, xy = np.asarray(self.t), np.asarray(self.xy)

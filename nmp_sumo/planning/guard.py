@@ -309,8 +309,11 @@ def lidar_hits(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float
         return np.zeros(len(xy), np.int64)
     hl, hw = 0.5 * float(ego_size[0]), 0.5 * float(ego_size[1])
     ml, mw = hl + cfg.margin_lon, hw + cfg.margin_lat
-    reach = float(np.abs(xy[:, 1:steps + 1]).max()) * np.sqrt(2.0) + np.hypot(ml, mw)  # an upper bound
-    p = np.ascontiguousarray(p[np.hypot(p[:, 0], p[:, 1]) <= reach])
+    # only returns within the inflated box's circumradius of some candidate's waypoint can count
+    r = np.hypot(ml, mw)
+    wx, wy = xy[:, 1:steps + 1, 0], xy[:, 1:steps + 1, 1]  # (one axis at a time: 10x faster)
+    p = np.ascontiguousarray(p[(p[:, 0] >= wx.min() - r) & (p[:, 0] <= wx.max() + r)
+                               & (p[:, 1] >= wy.min() - r) & (p[:, 1] <= wy.max() + r)])
     if len(p) == 0:
         return np.zeros(len(xy), np.int64)
     near = (np.abs(p[:, 0]) <= ml) & (np.abs(p[:, 1]) <= mw)  # inside the inflated box now
@@ -328,11 +331,15 @@ def _lidar_kernel(xy, heading, steps, hl, hw, ml, mw, p, near, min_move):
             mx, my = x - xy[i, t - 1, 0], y - xy[i, t - 1, 1]
             if mx * mx + my * my < min_move * min_move:
                 continue  # standing
-            c, s = np.cos(heading[i, t]), np.sin(heading[i, t])
+            c = s = 0.0
+            ready = False  # the box's axes at (i, t), made when a return first comes near
             for k in range(p.shape[0]):
                 dx, dy = p[k, 0] - x, p[k, 1] - y
                 if dx * dx + dy * dy > r2:
                     continue
+                if not ready:
+                    c, s = np.cos(heading[i, t]), np.sin(heading[i, t])
+                    ready = True
                 lx, ly = c * dx + s * dy, -s * dx + c * dy  # in the ego's box frame at t
                 if near[k]:
                     inside = abs(lx) <= hl and abs(ly) <= hw

@@ -140,6 +140,8 @@ class NMPPlanner(_Learned):
             if int(last_hits["hits"][hard.index]) < first:
                 p, self.last_emergency = hard, True
         out = self._world(inp, p.xy, cost.cpu().numpy())
+        if self.last_emergency:
+            out = dataclasses.replace(out, emergency=True)
         self.commitment.remember(inp.time, out.t, out.xy)
         return out
 
