@@ -261,10 +261,13 @@ def test_lidar_hits_equal_a_plain_loop_over_candidates_waypoints_and_points():
     rng = np.random.default_rng(7)
     n, cfg = 300, GuardConfig(lidar_steps=3)
     v = rng.uniform(0, 12, n)
+    v[:60] = rng.uniform(0, 0.1, 60)  # creeping and standing: the min_move rule decides
     yaw = rng.uniform(-0.3, 0.3, n)
-    xy = np.stack([v[:, None] * T * np.cos(yaw[:, None] * T), v[:, None] * T * np.sin(yaw[:, None] * T)], -1)
+    s_t = v[:, None] * T
+    s_t[60:120] = np.minimum(s_t[60:120], rng.uniform(0, 4, (60, 1)))  # stopping within the horizon
+    xy = np.stack([s_t * np.cos(yaw[:, None] * T), s_t * np.sin(yaw[:, None] * T)], -1)
     h = yaw[:, None] * T * 2
-    pts = rng.uniform([-8, -5], [25, 5], (60, 2))
+    pts = np.concatenate([rng.uniform([-8, -5], [25, 5], (60, 2)), rng.uniform([2.3, -1], [3.5, 1], (10, 2))])
     got = lidar_hits(xy, h, EGO, pts, cfg)
     hl, hw = EGO[0] / 2, EGO[1] / 2
     ml, mw = hl + cfg.margin_lon, hw + cfg.margin_lat
@@ -286,11 +289,14 @@ def test_lidar_hits_equal_a_plain_loop_over_candidates_waypoints_and_points():
                     break
     np.testing.assert_array_equal(got, want)
     assert 0 < (got > 0).sum() < n
+    assert 0 < (got[:60] > 0).sum() < 60  # among the creeping ones, some move enough to be charged
 
 
-def _wall_input(preset, x: float, speed: float):
-    """A PlannerInput for the tiny preset: the ego at the origin at ``speed``, and LiDAR returns
-    across its lane in the cell row whose centre is ``x`` m ahead (height bin 1: above the ground)."""
+def _wall_input(preset, x: float | None, speed: float, sweep: int = 0, height_bin: int = 1,
+                pose=(0.0, 0.0, 0.0), world=None):
+    """A PlannerInput for the tiny preset: the ego at ``pose`` at ``speed``, and LiDAR returns
+    across its lane in the cell row whose centre is ``x`` m ahead, in sweep ``sweep`` (0: the
+    current one) and height bin ``height_bin`` (1: above the ground; 0 takes in the road)."""
     from nmp_sumo.planning.base import PlannerInput
     from nmp_sumo.sensors import MAP_CHANNELS
     from nmp_sumo.state import EgoState
@@ -301,13 +307,16 @@ def _wall_input(preset, x: float, speed: float):
         r = int(round((g.x_max - x) / g.voxel - 0.5))
         assert abs(g.x_max - (r + 0.5) * g.voxel - x) < 1e-9
         c = np.abs(g.y_max - (np.arange(g.W) + 0.5) * g.voxel) < 2.0
-        inputs[1, r, c] = 1
-    ego = EgoState("ego", 0.0, 0.0, 0.0, speed, 0.0, 0.0, 0.0, 4.5, 1.8, "E_0", ("E",), 0, "external")
-    hist = np.column_stack([speed * (np.arange(-10, 1) * 0.1), np.zeros(11), np.zeros(11)])
-    return PlannerInput(time=10.0, ego=ego, world=None, route_edges=("E",), history=hist, inputs=inputs)
+        inputs[sweep * g.Z + height_bin, r, c] = 1
+    ego = EgoState("ego", pose[0], pose[1], pose[2], speed, 0.0, 0.0, 0.0, 4.5, 1.8, "E_0", ("E",), 0, "external")
+    back = speed * np.arange(-10, 1) * 0.1
+    hist = np.column_stack([pose[0] + back * np.cos(pose[2]), pose[1] + back * np.sin(pose[2]),
+                            np.full(11, pose[2])])
+    return PlannerInput(time=10.0, ego=ego, world=world, route_edges=("E",), history=hist, inputs=inputs)
 
 
-def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_return():
+def _tiny_nmp(guard, queries=None):
+    """An NMP planner of the tiny preset with random weights and no detections."""
     from nmp_sumo.model import NMP
     from nmp_sumo.planning.nmp import NMPPlanner
     from nmp_sumo.sensors import MAP_CHANNELS
@@ -318,26 +327,71 @@ def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_retu
     model = NMP(preset, preset.grid.Z * preset.time.num_sweeps + MAP_CHANNELS)
     with torch.no_grad():
         model.cls_head[-1].bias.fill_(-20.0)  # no detections: the LiDAR returns are the only obstacle
+    return NMPPlanner(model, preset, TrainConfig(preset="tiny"), num_samples=300, guard=guard, queries=queries)
+
+
+def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_return():
+    from nmp_sumo.tracker import TrackerConfig
+
+    preset = get_preset("tiny")
     # at 10 m/s the sampler's -5 m/s^2 covers 4.375 m in 0.5 s and -8 m/s^2 4.0 m: the inflated
     # front (2.75 m ahead of the centre) reaches 7.125 / 6.75 m, and the returns are at 6.8 m
     reach5, reach8 = 10 * 0.5 - 2.5 * 0.25, 10 * 0.5 - 4.0 * 0.25
 
-    def first_step(guard, x):
-        pl = NMPPlanner(model, preset, TrainConfig(preset="tiny"), num_samples=300, guard=guard)
-        out = pl.plan(_wall_input(preset, x, 10.0))
+    def first_step(guard, x, **kw):
+        pl = _tiny_nmp(guard)
+        out = pl.plan(_wall_input(preset, x, 10.0, **kw))
         assert out.emergency == pl.last_emergency  # the loop counts it (PlanRecord.emergency)
         return float(np.hypot(*out.xy[1])), pl.last_emergency
 
+    # the emergency candidates brake between the sampler's hardest and the tracker's limit
+    cfg = _tiny_nmp(GuardConfig())._emergency_cfg
+    assert (cfg.min_accel, cfg.max_accel) == (-GuardConfig().emergency_decel, -5.0)
+    assert GuardConfig().emergency_decel <= TrackerConfig().max_decel
     d, emergency = first_step(GuardConfig(), 6.8)
     assert emergency and reach8 - 0.01 <= d < reach5 - 0.2  # harder than -5 m/s^2, no harder than -8 (a chord: 0.01)
     d, emergency = first_step(GuardConfig(emergency_decel=0.0), 6.8)  # off: the sampler's hardest is the best
     assert not emergency and d >= reach5 - 0.01
     d, emergency = first_step(GuardConfig(), None)  # nothing ahead: the sampler's plan, untouched
     assert not emergency and d > reach5
+    # only the current sweep's returns above the ground are obstacles: the same wall in the
+    # previous sweep (where the car was), or in the road's bin, leaves the plan what it is with
+    # the LiDAR rule off (the model sees the returns either way)
+    off = GuardConfig(lidar_steps=0)
+    for kw in (dict(sweep=1), dict(height_bin=0)):
+        assert first_step(GuardConfig(), 6.8, **kw) == first_step(off, 6.8, **kw)
+    assert first_step(off, 6.8)[1] is False and first_step(GuardConfig(), 6.8)[1] is True
     # a wall no brake can clear: hitting less is not possible, so no emergency plan either
     d, emergency = first_step(GuardConfig(), 4.4)
     assert not emergency
-    for bad in (dict(emergency_decel=-1.0), dict(emergency_samples=0), dict(lidar_steps=-1),
+    for bad in (dict(emergency_decel=-1.0), dict(emergency_decel=5.0), dict(emergency_decel=3.0),
+                dict(emergency_samples=0), dict(lidar_steps=-1),
                 dict(lidar_steps=1.5), dict(lidar_min_height=-0.1)):
         with pytest.raises(ValueError, match=next(iter(bad))):
             GuardConfig(**bad)
+
+
+def test_a_red_line_only_a_harder_stop_would_keep_is_no_emergency_brake(monkeypatch):
+    """The emergency brake is for obstacles. A red line across the whole road 9 m ahead of the
+    front bumper (from 10 m/s, the sampler's -5 m/s^2 takes 10 m to stop, -8 m/s^2 6.25 m) is
+    crossed, as with the brake off."""
+    from types import SimpleNamespace
+
+    import nmp_sumo.planning.nmp as nmp_mod
+
+    def wide_red_line(xy, heading, ego_length, pose, queries, signals):
+        return ((xy[:, :, 0] + 0.5 * ego_length) >= 2.25 + 9.0).any(1).astype(np.int64)
+
+    monkeypatch.setattr(nmp_mod, "red_line_crossings", wide_red_line)
+    preset = get_preset("tiny")
+    world = SimpleNamespace(signals=())
+    plans = []
+    for guard in (GuardConfig(), GuardConfig(emergency_decel=0.0)):
+        pl = _tiny_nmp(guard, queries=object())
+        out = pl.plan(_wall_input(preset, None, 10.0, world=world))
+        assert not out.emergency and not pl.last_emergency
+        plans.append(out.xy)
+    np.testing.assert_array_equal(plans[0], plans[1])
+    assert plans[0][:, 0].max() >= 9.0  # it crosses
+    # a wall of LiDAR returns is an obstacle: that one brakes hard
+    assert _tiny_nmp(GuardConfig()).plan(_wall_input(preset, 6.8, 10.0)).emergency

@@ -46,6 +46,7 @@ import numpy as np
 from numba import njit
 
 from nmp_sumo.geometry import box_corners_into, ego_to_world, sat_corners, world_to_ego
+from nmp_sumo.sampler import SamplerConfig
 
 
 @dataclass(frozen=True)
@@ -75,9 +76,10 @@ class GuardConfig:
     # ground (the returns stand still: 1 = the first 0.5 s, less than the gap a car ahead keeps)
     lidar_steps: int = 1
     lidar_min_height: float = 0.3
-    # emergency braking: when the chosen plan still hits, emergency_samples candidates braking
-    # harder than the sampler's -5 m/s^2, down to emergency_decel [m/s^2] (the tracker's
-    # max_decel; 0: off), are scored the same way, and the best is taken if it hits less
+    # emergency braking: when the chosen plan still hits an obstacle (a box or a LiDAR return),
+    # emergency_samples candidates braking harder than the sampler's -5 m/s^2, down to
+    # emergency_decel [m/s^2] (0: off; the tracker's max_decel, TrackerConfig), are scored the
+    # same way, and the best is taken if it hits fewer obstacles
     emergency_decel: float = 8.0
     emergency_samples: int = 2000
 
@@ -95,8 +97,10 @@ class GuardConfig:
             raise ValueError(f"coast_s, coast_match: must be >= 0, got {self.coast_s}, {self.coast_match}")
         if not (isinstance(self.lidar_steps, int) and self.lidar_steps >= 0):
             raise ValueError(f"lidar_steps: must be an integer >= 0 (waypoints), got {self.lidar_steps!r}")
-        if not self.emergency_decel >= 0:
-            raise ValueError(f"emergency_decel: must be >= 0 [m/s^2], got {self.emergency_decel}")
+        sampled = -SamplerConfig().min_accel  # the hardest braking the sampler draws
+        if not (self.emergency_decel == 0 or self.emergency_decel > sampled):
+            raise ValueError(f"emergency_decel: must be 0 (off) or more than the sampler's {sampled:g} "
+                             f"[m/s^2], got {self.emergency_decel}")
         if not (isinstance(self.emergency_samples, int) and self.emergency_samples >= 1):
             raise ValueError(f"emergency_samples: must be an integer >= 1, got {self.emergency_samples!r}")
         if not self.lidar_min_height >= 0:
@@ -280,7 +284,8 @@ def lidar_points(occupancy: np.ndarray, grid, mount_height: float, min_height: f
     """``(P, 2)`` ego-frame centres [m] of the BEV cells where the current sweep's occupancy
     ``(Z, H, W)`` (the model input's first ``Z`` channels; z in the sensor frame) has a return in a
     height bin that starts at least ``min_height`` above the ground, which is ``mount_height``
-    below the sensor: the other vehicles' surfaces, not the road."""
+    below the sensor: the other vehicles' surfaces, not the road.  With coarse bins that can be
+    little: the ``tiny`` preset's 1.8 m bins leave only returns from 1.53 m up (``cpu``: 0.33 m)."""
     occ = np.asarray(occupancy)
     if occ.ndim != 3 or occ.shape != (grid.Z, grid.H, grid.W):
         raise ValueError(f"occupancy: expected (Z, H, W) = {(grid.Z, grid.H, grid.W)}, got {occ.shape}")

@@ -71,9 +71,9 @@ class NMPPlanner(_Learned):
             self._hit_cost = 2.0 * preset.time.num_plan_steps * float(model.cfg.cost_clip) + 1.0
             self._memory = ObstacleMemory(guard, preset.time.plan_dt)
             self._mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
-            base = SamplerConfig()
-            self._emergency_cfg = dataclasses.replace(
-                base, min_accel=-max(guard.emergency_decel, -base.min_accel), max_accel=base.min_accel)
+            base = SamplerConfig()  # GuardConfig checks emergency_decel against its min_accel
+            self._emergency_cfg = None if not guard.emergency_decel else dataclasses.replace(
+                base, min_accel=-guard.emergency_decel, max_accel=base.min_accel)
         self.last_emergency = False  # the last plan is an emergency brake (GuardConfig.emergency_decel)
 
     def reset(self) -> None:
@@ -113,11 +113,11 @@ class NMPPlanner(_Learned):
             if self.guard is None:
                 return e
             hits = np.zeros(len(cands), np.int64)
-            last_hits["hits"] = hits
             if len(boxes):
                 hits += hit_counts(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), boxes, self.guard)
             if points is not None and len(points):
                 hits += lidar_hits(cands.xy, cands.heading, (inp.ego.length, inp.ego.width), points, self.guard)
+            last_hits["obstacle"] = hits.copy()  # the emergency brake is for obstacles, not red lines
             if self.queries is not None and inp.world is not None:
                 hits += red_line_crossings(cands.xy, cands.heading, inp.ego.length, pose, self.queries,
                                            inp.world.signals)
@@ -130,14 +130,15 @@ class NMPPlanner(_Learned):
         p = sample_and_plan(cost, v0, inp.ego.curvature, self.preset.grid, self.preset.time,
                             self.num_samples, seed, extra_cost=extra)
         self.last_emergency = False
-        if self.guard is not None and self.guard.emergency_decel > 0 and last_hits["hits"][p.index] > 0:
-            # no candidate in the sampler's envelope keeps clear: brake harder than it samples
-            # (down to the tracker's limit), if that hits less
-            first = int(last_hits["hits"][p.index])
+        if self.guard is not None and self.guard.emergency_decel > 0 and last_hits["obstacle"][p.index] > 0:
+            # no candidate in the sampler's envelope keeps clear of an obstacle: brake harder than
+            # it samples (down to the tracker's limit), if that hits fewer (a red line that only a
+            # harder stop would keep is crossed: no emergency brake for a light)
+            first = int(last_hits["obstacle"][p.index])
             hard = sample_and_plan(cost, v0, inp.ego.curvature, self.preset.grid, self.preset.time,
                                    self.guard.emergency_samples, seed ^ 0x5EED, self._emergency_cfg,
                                    extra_cost=extra)
-            if int(last_hits["hits"][hard.index]) < first:
+            if int(last_hits["obstacle"][hard.index]) < first:
                 p, self.last_emergency = hard, True
         out = self._world(inp, p.xy, cost.cpu().numpy())
         if self.last_emergency:
