@@ -143,7 +143,7 @@ class ClosedLoop:
             session.command_ego(Trajectory(st.time + np.asarray(plan.t, dtype=np.float64),
                                            np.asarray(plan.xy, dtype=np.float64)))
         self.records.append(PlanRecord(st.time, bool(reason), reason, latency,
-                                       not reason and bool(getattr(plan, "emergency", False))))
+                                       not reason and plan.emergency))
         if self.on_plan is not None:
             self.on_plan(st, plan)
 

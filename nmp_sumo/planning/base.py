@@ -37,8 +37,8 @@ class PlannerInput:
 class PlannedTrajectory:
     """The plan: ``xy (T, 2)`` world-frame box-centre positions at relative times ``t (T,)``
     [s] (``t[0] = 0`` is now).  ``cost_volume (T, H, W)`` is set by cost-volume planners (NMP,
-    manual cost) for pictures; ``fallback`` marks a brake-to-stop plan made after a failure, ``emergency`` a plan braking
-    harder than the planner's own envelope."""
+    manual cost) for pictures; ``fallback`` marks a brake-to-stop plan made after a failure,
+    ``emergency`` a plan braking harder than the planner's own envelope."""
 
     t: np.ndarray
     xy: np.ndarray

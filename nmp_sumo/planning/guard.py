@@ -45,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from nmp_sumo.geometry import box_corners_into, ego_to_world, sat_corners, world_to_ego
+from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_corners, world_to_ego
 from nmp_sumo.sampler import SamplerConfig
 
 
@@ -287,14 +287,13 @@ def lidar_points(occupancy: np.ndarray, grid, mount_height: float, min_height: f
     below the sensor: the other vehicles' surfaces, not the road.  With coarse bins that can be
     little: the ``tiny`` preset's 1.8 m bins leave only returns from 1.53 m up (``cpu``: 0.33 m)."""
     occ = np.asarray(occupancy)
-    if occ.ndim != 3 or occ.shape != (grid.Z, grid.H, grid.W):
+    if occ.shape != (grid.Z, grid.H, grid.W):
         raise ValueError(f"occupancy: expected (Z, H, W) = {(grid.Z, grid.H, grid.W)}, got {occ.shape}")
     # first bin whose bottom, z_min + k z_voxel, is at least min_height above the ground
     k0 = int(np.ceil((min_height - mount_height - grid.z_min) / grid.z_voxel - 1e-9))
     k0 = min(max(k0, 0), grid.Z)
     r, c = np.nonzero(occ[k0:].any(0))
-    return np.stack([grid.x_max - (r + 0.5) * grid.voxel, grid.y_max - (c + 0.5) * grid.voxel],
-                    axis=1).astype(np.float64)
+    return pixel_to_ego(np.stack([r + 0.5, c + 0.5], axis=1), grid)  # the cells' centres
 
 
 def lidar_hits(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
