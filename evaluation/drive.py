@@ -7,7 +7,7 @@ Same options, outputs and exit codes as ``nmp-sumo drive`` (:mod:`nmp_sumo.close
 
 import sys
 
-from nmp_sumo.cli import main
+from nmp_sumo.apps.cli import main
 
 if __name__ == "__main__":
     sys.exit(main(["drive", *sys.argv[1:]]))

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from nmp_sumo.anchors import anchor_shapes, associate, build_targets, decode, encode, \
+from nmp_sumo.model.anchors import anchor_shapes, associate, build_targets, decode, encode, \
     make_anchors, rotated_iou
 from nmp_sumo.config import GridConfig
 

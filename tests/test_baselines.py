@@ -8,13 +8,15 @@ import numpy as np
 import pytest
 import torch
 
-from nmp_sumo.baselines.ego_motion import EgoMotionMLP, imitation_loss
-from nmp_sumo.baselines.il import ILPlanner
+from nmp_sumo.model.baselines.ego_motion import EgoMotionMLP, imitation_loss
+from nmp_sumo.model.baselines.il import ILPlanner
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.model import NMP, Backbone
-from nmp_sumo.sample import SyntheticDataset, collate
-from nmp_sumo.train import TrainConfig, load_checkpoint, main, predict_positions, train
+from nmp_sumo.model.network import NMP, Backbone
+from nmp_sumo.dataset.sample import SyntheticDataset, collate
+from nmp_sumo.model.config import TrainConfig
+from nmp_sumo.model.checkpoint import load_checkpoint, predict_positions
+from nmp_sumo.training.train import main, train
 
 torch.set_num_threads(1)
 TINY = get_preset("tiny")
@@ -101,7 +103,7 @@ def test_baseline_without_ego_past_is_a_clear_error(tmp_path):
 # --- Manual cost ------------------------------------------------------------------------------
 
 def test_manual_cost_volume_by_hand():
-    from nmp_sumo.baselines.manual_cost import manual_cost_volume
+    from nmp_sumo.model.baselines.manual_cost import manual_cost_volume
 
     g = TINY.grid  # 0.8 m cells, x in [-12.8, 19.2], y in [-6.4, 6.4]
     road = np.zeros((g.H, g.W), bool)
@@ -119,7 +121,7 @@ def test_manual_cost_volume_by_hand():
 
 
 def test_manual_cost_avoids_a_planted_box():
-    from nmp_sumo.baselines.manual_cost import plan_manual
+    from nmp_sumo.model.baselines.manual_cost import plan_manual
 
     g, tc = TINY.grid, TINY.time
     road = np.zeros((g.H, g.W), bool)
@@ -141,7 +143,7 @@ def test_manual_cost_avoids_a_planted_box():
 def test_planner_adapters_from_checkpoints(tmp_path):
     from nmp_sumo.planning.base import PlannerInput
     from nmp_sumo.planning.learned import ego_past_from_history, planner_from_checkpoint
-    from nmp_sumo.state import Actors, EgoState, WorldState
+    from nmp_sumo.sim.state import Actors, EgoState, WorldState
 
     hist = np.stack([np.full(3, 100.0), 50.0 + 0.5 * np.arange(3), np.full(3, np.pi / 2)], -1)
     np.testing.assert_allclose(ego_past_from_history(hist, 3), [[-1, 0], [-0.5, 0], [0, 0]], atol=1e-9)
@@ -164,8 +166,8 @@ def test_planner_adapters_from_checkpoints(tmp_path):
 def test_manual_planner_obstacles_are_the_full_decodes_detections_above_its_threshold(tmp_path):
     """The closed-loop Manual planner lets only detections above its threshold into NMS; greedy
     NMS makes that the same set as a full decode, filtered."""
-    from nmp_sumo.baselines.manual_cost import ManualCostConfig
-    from nmp_sumo.evaluation.detection import decode_detections
+    from nmp_sumo.model.baselines.manual_cost import ManualCostConfig
+    from nmp_sumo.model.decode import decode_detections
     from nmp_sumo.planning.learned import planner_from_checkpoint
 
     train(quick("nmp", steps=1, batch_size=2), SyntheticDataset(TINY, 2), None, tmp_path)

@@ -87,7 +87,7 @@ def test_net_without_a_drivable_ego_route(tmp_path, pedestrian_net):
 
 def test_unreadable_log_names_the_file(tmp_path):
     from nmp_sumo.errors import UserError
-    from nmp_sumo.log import read_log
+    from nmp_sumo.sim.log import read_log
 
     p = tmp_path / "broken.parquet"
     p.write_bytes(b"PAR1 not really")
@@ -96,7 +96,7 @@ def test_unreadable_log_names_the_file(tmp_path):
 
 
 def test_atomic_write_leaves_no_half_file(tmp_path):
-    from nmp_sumo.log import atomic_write_bytes
+    from nmp_sumo.sim.log import atomic_write_bytes
 
     target = tmp_path / "log.parquet"
 

@@ -13,14 +13,14 @@ from nmp_sumo.closedloop.loop import LoopConfig, run_closed_loop
 from nmp_sumo.closedloop.metrics import (ACTIVE_FRONT, STOPPED_EGO, TraceRecorder, classify_collision,
                                          episode_metrics, route_length)
 from nmp_sumo.closedloop.suites import Job, partial_path, run_local
-from nmp_sumo.hdmap.queries import MapQueries
-from nmp_sumo.hdmap.vector import load_vector_map
+from nmp_sumo.sensors.hdmap.queries import MapQueries
+from nmp_sumo.sensors.hdmap.vector import load_vector_map
 from nmp_sumo.planning.acc import ACCPlanner
 from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.pdm import PDMPlanner
-from nmp_sumo.scenarios import spec_for_scenario
-from nmp_sumo.simulation import Session, SumoInputs
-from nmp_sumo.tracker import Trajectory
+from nmp_sumo.sim.scenarios import spec_for_scenario
+from nmp_sumo.sim.session import Session, SumoInputs
+from nmp_sumo.sim.tracker import Trajectory
 
 
 @pytest.fixture(scope="module")
@@ -243,7 +243,7 @@ def test_video_has_one_bev_frame_per_step(tmp_path):
 
 
 def test_bench_drive_reports_the_realtime_factor_per_planner(capsys):
-    from nmp_sumo.bench.drive import main as bench_main
+    from nmp_sumo.apps.bench.drive import main as bench_main
 
     assert bench_main(["--scenario", "priority_yield", "--steps", "30", "--planners", "sumo,acc", "--json"]) == 0
     res = json.loads(capsys.readouterr().out.strip().splitlines()[-1])

@@ -16,10 +16,10 @@ from nmp_sumo.closedloop.metrics import (ACTIVE_FRONT, ACTIVE_LATERAL, ACTIVE_RE
                                          episode_metrics, failures_to_yield, red_light_violations,
                                          trace_from_log)
 from nmp_sumo.closedloop.scores import cls_score, driving_score
-from nmp_sumo.hdmap.queries import MapQueries
-from nmp_sumo.hdmap.vector import load_vector_map
-from nmp_sumo.log import LogWriter, read_log
-from nmp_sumo.state import Actors, Collision, EgoState, SignalLink, WorldState
+from nmp_sumo.sensors.hdmap.queries import MapQueries
+from nmp_sumo.sensors.hdmap.vector import load_vector_map
+from nmp_sumo.sim.log import LogWriter, read_log
+from nmp_sumo.sim.state import Actors, Collision, EgoState, SignalLink, WorldState
 
 FIX = Path(__file__).parent / "fixtures" / "hdmap"
 

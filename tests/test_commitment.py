@@ -6,7 +6,7 @@ import torch
 
 from nmp_sumo.config import get_preset
 from nmp_sumo.planning.commitment import PlanCommitment
-from nmp_sumo.sampler import plan
+from nmp_sumo.model.sampler import plan
 
 T = np.arange(7) * 0.5  # the presets' plan times [s]
 

@@ -18,7 +18,7 @@ from nmp_sumo.dataset import open_dataset
 from nmp_sumo.dataset.store import read_manifest
 from nmp_sumo.errors import UserError
 from nmp_sumo.geometry import boxes_overlap
-from nmp_sumo.sample import collate
+from nmp_sumo.dataset.sample import collate
 
 EXE = str(Path(sys.executable).parent / "nmp-sumo")
 ARGS = ["--scenario", "priority_yield", "--seed", "0", "--preset", "tiny", "--duration", "6", "--egos", "2"]
@@ -75,8 +75,8 @@ def dense(tmp_path_factory) -> Path:
 
 def test_labelled_boxes_contain_the_lidar_points_on_their_vehicle(dense):
     from nmp_sumo.geometry import world_to_ego
-    from nmp_sumo.lidar.sweeps import points_in_ego_frame
-    from nmp_sumo.sensors import InputRenderer
+    from nmp_sumo.sensors.lidar.sweeps import points_in_ego_frame
+    from nmp_sumo.sensors.renderer import InputRenderer
 
     p = get_preset("tiny")
     ds = open_dataset(dense, "all", p)

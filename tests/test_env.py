@@ -6,7 +6,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.utils.env_checker import check_env
 
-import nmp_sumo.env  # noqa: F401  (registers nmp_sumo/EgoDrive-v0)
+import nmp_sumo.apps.env  # noqa: F401  (registers nmp_sumo/EgoDrive-v0)
 
 
 def test_env_checker_passes_and_an_episode_steps():

@@ -4,13 +4,14 @@ import numpy as np
 import pytest
 import torch
 
-from nmp_sumo.anchors import build_targets, make_anchors
+from nmp_sumo.model.anchors import build_targets, make_anchors
 from nmp_sumo.config import get_preset
-from nmp_sumo.evaluation.detection import DetectionAccumulator, decode_detections, nms
+from nmp_sumo.evaluation.detection import DetectionAccumulator
+from nmp_sumo.model.decode import decode_detections, nms
 from nmp_sumo.evaluation.forecasting import ForecastAccumulator, centre_errors
 from nmp_sumo.evaluation.planning_metrics import PlanningAccumulator, ego_footprints, plan_headings
 from nmp_sumo.geometry import box_corners
-from nmp_sumo.model import NMPOutput
+from nmp_sumo.model.network import NMPOutput
 
 TIMES = tuple(0.5 * i for i in range(7))
 EGO = (4.5, 1.8)
@@ -273,7 +274,7 @@ def test_orientation_takes_each_vehicle_once_by_score_and_skips_vehicles_without
 
 def test_compiled_nms_equals_greedy_nms_over_the_rotated_iou_matrix():
     """nms (compiled polygon clipping) keeps exactly what the greedy loop over iou_matrix keeps."""
-    from nmp_sumo.anchors import iou_matrix
+    from nmp_sumo.model.anchors import iou_matrix
 
     def reference(boxes, scores, iou):
         order = np.argsort(-scores, kind="stable")

@@ -10,8 +10,9 @@ import torch
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation.openloop import ablation_id, load_methods, main, pick_figures
-from nmp_sumo.sample import SyntheticDataset
-from nmp_sumo.train import TrainConfig, apply_overrides, train
+from nmp_sumo.dataset.sample import SyntheticDataset
+from nmp_sumo.model.config import TrainConfig, apply_overrides
+from nmp_sumo.training.train import train
 
 torch.set_num_threads(1)
 TINY = get_preset("tiny")

@@ -7,7 +7,7 @@ import torch
 from nmp_sumo.config import get_preset
 from nmp_sumo.geometry import boxes_overlap, sat_boxes
 from nmp_sumo.planning.guard import GuardConfig, hit_counts
-from nmp_sumo.sampler import plan, score
+from nmp_sumo.model.sampler import plan, score
 
 T = np.arange(7) * 0.5  # the presets' plan times [s]
 EGO = (4.5, 1.8)
@@ -105,10 +105,10 @@ def test_the_guard_turns_the_argmin_away_from_a_forecast_box():
 
 def test_drive_builds_nmp_with_the_guard_at_the_checkpoint_threshold_and_no_guard_without():
     from nmp_sumo.closedloop.planners import make_planner
-    from nmp_sumo.hdmap.vector import load_vector_map
-    from nmp_sumo.scenarios import spec_for_scenario
-    from nmp_sumo.shipped import shipped_checkpoint
-    from nmp_sumo.train import load_checkpoint
+    from nmp_sumo.sensors.hdmap.vector import load_vector_map
+    from nmp_sumo.sim.scenarios import spec_for_scenario
+    from nmp_sumo.model.shipped import shipped_checkpoint
+    from nmp_sumo.model.checkpoint import load_checkpoint
 
     vm = load_vector_map(spec_for_scenario("traffic_light", 0).inputs.net)
     on = make_planner("nmp", None, vm).planner
@@ -202,10 +202,10 @@ def test_obstacle_memory_coasts_a_dropped_detection_then_forgets_it():
 
 
 def test_lidar_points_are_the_other_vehicles_surfaces_not_the_road():
-    from nmp_sumo.lidar.raycast import cast_sweep
-    from nmp_sumo.lidar.sweeps import voxelize
+    from nmp_sumo.sensors.lidar.raycast import cast_sweep
+    from nmp_sumo.sensors.lidar.sweeps import voxelize
     from nmp_sumo.planning.guard import lidar_points
-    from nmp_sumo.sensors import lidar_for_preset
+    from nmp_sumo.sensors.renderer import lidar_for_preset
 
     p = get_preset("cpu")
     g, cfg = p.grid, lidar_for_preset(p)
@@ -298,8 +298,8 @@ def _wall_input(preset, x: float | None, speed: float, sweep: int = 0, height_bi
     across its lane in the cell row whose centre is ``x`` m ahead, in sweep ``sweep`` (0: the
     current one) and height bin ``height_bin`` (1: above the ground; 0 takes in the road)."""
     from nmp_sumo.planning.base import PlannerInput
-    from nmp_sumo.sensors import MAP_CHANNELS
-    from nmp_sumo.state import EgoState
+    from nmp_sumo.sensors.renderer import MAP_CHANNELS
+    from nmp_sumo.sim.state import EgoState
 
     g = preset.grid
     inputs = np.zeros((g.Z * preset.time.num_sweeps + MAP_CHANNELS, g.H, g.W), np.uint8)
@@ -317,10 +317,10 @@ def _wall_input(preset, x: float | None, speed: float, sweep: int = 0, height_bi
 
 def _tiny_nmp(guard, queries=None):
     """An NMP planner of the tiny preset with random weights and no detections."""
-    from nmp_sumo.model import NMP
+    from nmp_sumo.model.network import NMP
     from nmp_sumo.planning.nmp import NMPPlanner
-    from nmp_sumo.sensors import MAP_CHANNELS
-    from nmp_sumo.train import TrainConfig
+    from nmp_sumo.sensors.renderer import MAP_CHANNELS
+    from nmp_sumo.model.config import TrainConfig
 
     preset = get_preset("tiny")
     torch.manual_seed(0)
@@ -331,7 +331,7 @@ def _tiny_nmp(guard, queries=None):
 
 
 def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_return():
-    from nmp_sumo.tracker import TrackerConfig
+    from nmp_sumo.sim.tracker import TrackerConfig
 
     preset = get_preset("tiny")
     # at 10 m/s the sampler's -5 m/s^2 covers 4.375 m in 0.5 s and -8 m/s^2 4.0 m: the inflated

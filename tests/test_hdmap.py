@@ -16,12 +16,12 @@ import pytest
 
 from nmp_sumo.config import GridConfig, get_preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.hdmap import channels as ch
-from nmp_sumo.hdmap.queries import MapQueries
-from nmp_sumo.hdmap.raster import MapRasterizer, RasterConfig
-from nmp_sumo.hdmap.vector import DASHED, SOLID, YELLOW, load_vector_map
-from nmp_sumo.hdmap.viz import map_to_bgr
-from nmp_sumo.state import SignalLink
+from nmp_sumo.sensors.hdmap import channels as ch
+from nmp_sumo.sensors.hdmap.queries import MapQueries
+from nmp_sumo.sensors.hdmap.raster import MapRasterizer, RasterConfig
+from nmp_sumo.sensors.hdmap.vector import DASHED, SOLID, YELLOW, load_vector_map
+from nmp_sumo.sensors.hdmap.viz import map_to_bgr
+from nmp_sumo.sim.state import SignalLink
 
 FIX = Path(__file__).parent / "fixtures" / "hdmap"
 ROOT = Path(__file__).resolve().parent.parent

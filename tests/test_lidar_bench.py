@@ -2,7 +2,7 @@
 
 import json
 
-from nmp_sumo.bench.lidar import main
+from nmp_sumo.apps.bench.lidar import main
 
 ARGS = ["--repeats", "1", "--azimuth", "128", "--boxes", "5", "--threads", "1"]
 

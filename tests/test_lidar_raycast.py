@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from nmp_sumo.lidar.raycast import cast_ranges, cast_sweep
-from nmp_sumo.lidar.scenes import random_scene
-from nmp_sumo.lidar.sensor import LidarConfig
+from nmp_sumo.sensors.lidar.raycast import cast_ranges, cast_sweep
+from nmp_sumo.sensors.lidar.scenes import random_scene
+from nmp_sumo.sensors.lidar.sensor import LidarConfig
 
 # six beams, 1 deg columns, 2 m above the ground, no noise
 ELEV = (10.0, 5.0, 0.0, -5.0, -10.0, -15.0)
@@ -178,7 +178,7 @@ def test_bad_scene_input_names_the_field(kwargs, field):
 
 
 def _state(ego_index):
-    from nmp_sumo.state import Actors, WorldState
+    from nmp_sumo.sim.state import Actors, WorldState
 
     f = lambda *v: np.array(v, dtype=np.float64)  # noqa: E731
     s = np.array(["ego", "car"], dtype=object)
@@ -189,7 +189,7 @@ def _state(ego_index):
 
 
 def test_cast_world_state_puts_the_sensor_on_the_ego():
-    from nmp_sumo.lidar.raycast import cast_world_state
+    from nmp_sumo.sensors.lidar.raycast import cast_world_state
 
     # the ego faces north; the box 12 m north spans world y in [60, 64] (its 4 m width): its face
     # is 10 m ahead.  Column 0: +10 deg passes over it (1.76 > 1 m), +5 deg is the first point.

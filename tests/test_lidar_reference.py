@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from nmp_sumo.lidar.raycast import cast_ranges
-from nmp_sumo.lidar.reference import ReferenceScene, agreement, box_mesh
-from nmp_sumo.lidar.scenes import random_scene
-from nmp_sumo.lidar.sensor import HDL64
+from nmp_sumo.sensors.lidar.raycast import cast_ranges
+from nmp_sumo.sensors.lidar.reference import ReferenceScene, agreement, box_mesh
+from nmp_sumo.sensors.lidar.scenes import random_scene
+from nmp_sumo.sensors.lidar.sensor import HDL64
 
 # fewer rays than the real sensor to keep the test fast: 64 beams x 360 columns
 CFG = HDL64.replace(num_azimuth=360, range_noise_std=0.0)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from nmp_sumo.config import GridConfig
-from nmp_sumo.lidar.sensor import HDL64, VLP32, LidarConfig
+from nmp_sumo.sensors.lidar.sensor import HDL64, VLP32, LidarConfig
 
 
 def test_hdl64_preset_matches_the_paper_vehicle():

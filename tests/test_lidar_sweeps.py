@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from nmp_sumo.config import GridConfig, get_preset
-from nmp_sumo.lidar.raycast import cast_sweep
-from nmp_sumo.lidar.sensor import HDL64, LidarConfig
-from nmp_sumo.lidar.sweeps import (SweepBuffer, points_in_ego_frame, sensor_to_ego_transform,
+from nmp_sumo.sensors.lidar.raycast import cast_sweep
+from nmp_sumo.sensors.lidar.sensor import HDL64, LidarConfig
+from nmp_sumo.sensors.lidar.sweeps import (SweepBuffer, points_in_ego_frame, sensor_to_ego_transform,
                                    voxelize)
 
 # 8 x 4 cells of 1 m over x in [-4, 4], y in [-2, 2]; 4 z bins of 1 m over [-2, 2]

@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 
 from nmp_sumo.config import GridConfig
-from nmp_sumo.lidar.viz import COLOUR_EGO, draw_sweep_bev, save_png
+from nmp_sumo.sensors.lidar.viz import COLOUR_EGO, draw_sweep_bev, save_png
 
 # 8 x 4 m at 0.5 m per pixel -> a 16 x 8 picture
 GRID = GridConfig(x_min=-4.0, x_max=4.0, y_min=-2.0, y_max=2.0, z_min=-2.0, z_max=2.0,

@@ -5,9 +5,9 @@ import pytest
 import torch
 
 from nmp_sumo.config import GridConfig, get_preset
-from nmp_sumo.losses import LossConfig, Negatives, classification_loss, collision_violations, \
+from nmp_sumo.model.losses import LossConfig, Negatives, classification_loss, collision_violations, \
     located_violation_loss, max_margin_loss, planning_loss, regression_loss, sample_negatives
-from nmp_sumo.sample import SyntheticDataset, collate
+from nmp_sumo.dataset.sample import SyntheticDataset, collate
 
 
 def test_max_margin_is_zero_when_gt_is_cheaper_by_the_margin():
@@ -137,7 +137,7 @@ def test_negatives_deterministic_and_mostly_random_initial_speed():
 def test_focal_loss_by_hand_ignores_ignored_anchors_and_divides_by_the_positives():
     import math
 
-    from nmp_sumo.losses import focal_loss
+    from nmp_sumo.model.losses import focal_loss
 
     cfg = LossConfig(cls_loss="focal", focal_alpha=0.25, focal_gamma=2.0)
     label = torch.tensor([[1, 0, -1, 0]])

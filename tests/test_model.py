@@ -4,7 +4,7 @@ import pytest
 import torch
 
 from nmp_sumo.config import get_preset
-from nmp_sumo.model import NMP, count_macs
+from nmp_sumo.model.network import NMP, count_macs
 
 torch.set_num_threads(1)
 
@@ -53,7 +53,7 @@ def test_grid_not_multiple_of_8_is_an_error():
 def test_the_inference_copy_gives_the_models_cost_volume():
     """BN folded into the convolutions + channels-last: the same cost volume as the model in eval
     mode, with BN statistics that are not the identity (a few training-mode passes first)."""
-    from nmp_sumo.model import for_inference
+    from nmp_sumo.model.network import for_inference
 
     p = get_preset("tiny")
     torch.manual_seed(0)
@@ -78,7 +78,7 @@ def test_input_norm_divides_only_the_map_channels_by_255_and_folds_into_the_firs
     """The map (0..255) is scaled to the LiDAR's 0/1 range inside the network: a model with map
     channels gives what a model without normalization gives on the input with the map divided by
     255, and the inference copy (scale folded into block 1) gives the same again."""
-    from nmp_sumo.model import MAP_SCALE, for_inference
+    from nmp_sumo.model.network import MAP_SCALE, for_inference
 
     p = get_preset("tiny")
     c, m = 23, 5

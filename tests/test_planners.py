@@ -9,16 +9,16 @@ import torch
 
 from nmp_sumo.closedloop.loop import LoopConfig, run_closed_loop
 from nmp_sumo.config import get_preset
-from nmp_sumo.hdmap.queries import MapQueries
-from nmp_sumo.hdmap.vector import load_vector_map
-from nmp_sumo.model import NMP
-from nmp_sumo.nets import get_net
+from nmp_sumo.sensors.hdmap.queries import MapQueries
+from nmp_sumo.sensors.hdmap.vector import load_vector_map
+from nmp_sumo.model.network import NMP
+from nmp_sumo.sim.nets import get_net
 from nmp_sumo.planning.guard import GuardConfig
 from nmp_sumo.planning.nmp import NMPPlanner
 from nmp_sumo.planning.route import route_path
-from nmp_sumo.scenarios import spec_for_scenario
-from nmp_sumo.sensors import InputRenderer
-from nmp_sumo.train import TrainConfig
+from nmp_sumo.sim.scenarios import spec_for_scenario
+from nmp_sumo.sensors.renderer import InputRenderer
+from nmp_sumo.model.config import TrainConfig
 
 
 def test_route_path_on_the_straight_road(straight_net):

@@ -7,7 +7,7 @@ from scipy.integrate import quad
 from scipy.special import fresnel
 
 from nmp_sumo.config import GridConfig, TimeConfig, get_preset
-from nmp_sumo.sampler import CLOTHOID, SamplerConfig, arc_length, path_points, plan, \
+from nmp_sumo.model.sampler import CLOTHOID, SamplerConfig, arc_length, path_points, plan, \
     sample_trajectories, score, waypoint_costs
 
 TIME = TimeConfig()
@@ -123,7 +123,7 @@ def test_planner_picks_the_planted_low_cost_corridor():
 def test_the_planners_compiled_scorer_is_the_differentiable_score(preset):
     """plan() ranks candidates with a compiled kernel; it must agree with score() everywhere,
     waypoints off the grid (clamped to the border) included."""
-    from nmp_sumo.sampler import _score_kernel
+    from nmp_sumo.model.sampler import _score_kernel
 
     p = get_preset(preset)
     g = p.grid

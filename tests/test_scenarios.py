@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from nmp_sumo.episode import run_episode
-from nmp_sumo.log import read_log
-from nmp_sumo.scenarios import SCENARIOS, spec_for_net, spec_for_scenario, spec_for_sumocfg
+from nmp_sumo.sim.episode import run_episode
+from nmp_sumo.sim.log import read_log
+from nmp_sumo.sim.scenarios import SCENARIOS, spec_for_net, spec_for_scenario, spec_for_sumocfg
 
 REAL = Path(__file__).resolve().parents[2] / "shared" / "real_nets"
 if not REAL.is_dir():  # CI clones main next to a copy of shared/

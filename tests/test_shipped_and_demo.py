@@ -21,9 +21,9 @@ EXE = str(Path(sys.executable).parent / "nmp-sumo")
 def test_shipped_checkpoint_verifies_and_drives_one_episode():
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.closedloop.planners import make_planner
-    from nmp_sumo.hdmap.vector import load_vector_map
-    from nmp_sumo.scenarios import spec_for_scenario
-    from nmp_sumo.shipped import shipped_checkpoint
+    from nmp_sumo.sensors.hdmap.vector import load_vector_map
+    from nmp_sumo.sim.scenarios import spec_for_scenario
+    from nmp_sumo.model.shipped import shipped_checkpoint
 
     ckpt = shipped_checkpoint()
     assert ckpt.stat().st_size < 5_000_000  # small enough to ship
@@ -39,8 +39,8 @@ def test_shipped_checkpoint_verifies_and_drives_one_episode():
 def test_the_shipped_provenance_describes_the_shipped_file():
     """nmp_cpu.json is the README's record of how the checkpoint was made: its checksum,
     operating point and step count are those of the file that ships."""
-    from nmp_sumo.shipped import DATA, shipped_checkpoint
-    from nmp_sumo.train import load_checkpoint
+    from nmp_sumo.model.shipped import DATA, shipped_checkpoint
+    from nmp_sumo.model.checkpoint import load_checkpoint
 
     prov = json.loads((DATA / "nmp_cpu.json").read_text())
     assert prov["sha256"] == (DATA / "nmp_cpu.pt.sha256").read_text().split()[0]
@@ -52,7 +52,7 @@ def test_the_shipped_provenance_describes_the_shipped_file():
 
 
 def test_modified_shipped_checkpoint_is_a_clear_error(tmp_path, monkeypatch):
-    import nmp_sumo.shipped as shipped
+    import nmp_sumo.model.shipped as shipped
 
     d = tmp_path / "data"
     shutil.copytree(shipped.DATA, d)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nmp_sumo.simulation import Session, SumoInputs
-from nmp_sumo.tracker import Trajectory
+from nmp_sumo.sim.session import Session, SumoInputs
+from nmp_sumo.sim.tracker import Trajectory
 
 LANE0_Y = -4.8  # centre of lane E_0 (netconvert: two 3.2 m lanes right of the centre line)
 LANE1_Y = -1.6
@@ -123,7 +123,7 @@ def test_stop_at_reference_does_not_hang_the_tracker():
     """Regression: a Trajectory.stop_at hold (t0 + 1e6 s) made the look-ahead walk 1e7 time steps."""
     import time as _time
 
-    from nmp_sumo.tracker import BicycleTracker, TrackerConfig
+    from nmp_sumo.sim.tracker import BicycleTracker, TrackerConfig
 
     tr = BicycleTracker(TrackerConfig(), 0.0, 0.0, 0.0, 5.0)
     tr.command(Trajectory.stop_at(np.array([6.0, 0.0]), 0.0))

@@ -13,9 +13,10 @@ import torch
 
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.sample import SyntheticDataset
-from nmp_sumo.train import NonFiniteLoss, StepBatches, TrainConfig, apply_overrides, \
-    load_checkpoint, main, train
+from nmp_sumo.dataset.sample import SyntheticDataset
+from nmp_sumo.training.train import NonFiniteLoss, StepBatches, main, train
+from nmp_sumo.model.config import TrainConfig, apply_overrides
+from nmp_sumo.model.checkpoint import load_checkpoint
 
 torch.set_num_threads(1)
 ROOT = Path(__file__).resolve().parents[1]
@@ -150,7 +151,8 @@ def test_five_sweep_ablation_changes_the_input_channels(tmp_path):
 
 def test_validation_samples_span_the_whole_split():
     """Validation draws from every part of the split (its first samples are one episode)."""
-    from nmp_sumo.train import TrainConfig, _val_batches
+    from nmp_sumo.model.config import TrainConfig
+    from nmp_sumo.training.train import _val_batches
 
     batches = list(_val_batches(list(range(100)), TrainConfig(batch_size=8, val_batches=3)))
     flat = [i for b in batches for i in b]

@@ -7,8 +7,10 @@ import torch
 
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.sample import SyntheticDataset
-from nmp_sumo.train import TrainConfig, apply_overrides, export_checkpoint, load_checkpoint, train
+from nmp_sumo.dataset.sample import SyntheticDataset
+from nmp_sumo.model.config import TrainConfig, apply_overrides
+from nmp_sumo.model.checkpoint import export_checkpoint, load_checkpoint
+from nmp_sumo.training.train import train
 
 torch.set_num_threads(1)
 TINY = get_preset("tiny")
@@ -75,7 +77,7 @@ def _strip_input_norm(src, dst):
 
 
 def test_new_models_scale_the_map_and_a_checkpoint_from_before_loads_unscaled(tmp_path):
-    from nmp_sumo.model import MAP_SCALE
+    from nmp_sumo.model.network import MAP_SCALE
 
     ds = SyntheticDataset(TINY, 8, seed=0)
     train(quick(), ds, None, tmp_path / "a")

@@ -58,7 +58,7 @@ def build_parser() -> argparse.ArgumentParser:
 def _suites(a: argparse.Namespace) -> list[tuple[str, str | None]]:
     """[(suite name, net path or None)]."""
     if a.net:
-        from nmp_sumo.nets import check_sumo_file
+        from nmp_sumo.sim.nets import check_sumo_file
 
         net = check_sumo_file(a.net, "net")
         return [(net.name.split(".")[0], str(net))]
@@ -66,7 +66,7 @@ def _suites(a: argparse.Namespace) -> list[tuple[str, str | None]]:
         names = [a.scenario]
     else:
         names = list(SUITES) if a.suite == "all" else [s.strip() for s in a.suite.split(",") if s.strip()]
-    from nmp_sumo.scenarios import get_scenario
+    from nmp_sumo.sim.scenarios import get_scenario
 
     for n in names:
         get_scenario(n)  # a one-line UserError for an unknown name

@@ -1,10 +1,10 @@
 """One closed-loop episode: a planner drives the ego in SUMO traffic.
 
-On top of :func:`nmp_sumo.episode.run_episode`'s controller hook: the SUMO driver drives the
+On top of :func:`nmp_sumo.sim.episode.run_episode`'s controller hook: the SUMO driver drives the
 ego for ``history`` seconds after its departure (the planner's first input has 1 s of past
 sweeps and poses), then the ego switches to ``external`` mode and every ``1 / replan_hz``
 seconds the planner's :class:`~nmp_sumo.planning.base.PlannedTrajectory` becomes a world-frame
-:class:`~nmp_sumo.tracker.Trajectory` for the bicycle-model tracker, whose pose is pushed into
+:class:`~nmp_sumo.sim.tracker.Trajectory` for the bicycle-model tracker, whose pose is pushed into
 SUMO (the other vehicles react to it).  Between replans the tracker keeps tracking the last plan.
 
 A planner that raises, or returns a plan that is NaN / Inf, malformed, starts more than
@@ -24,14 +24,14 @@ from typing import Callable
 import numpy as np
 
 from nmp_sumo.config import Preset
-from nmp_sumo.episode import EpisodeResult, run_episode
+from nmp_sumo.sim.episode import EpisodeResult, run_episode
 from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.fallback import brake_to_stop
-from nmp_sumo.scenarios import EpisodeSpec
-from nmp_sumo.sensors import InputRenderer
-from nmp_sumo.simulation import Session
-from nmp_sumo.state import WorldState
-from nmp_sumo.tracker import Trajectory
+from nmp_sumo.sim.scenarios import EpisodeSpec
+from nmp_sumo.sensors.renderer import InputRenderer
+from nmp_sumo.sim.session import Session
+from nmp_sumo.sim.state import WorldState
+from nmp_sumo.sim.tracker import Trajectory
 
 
 @dataclass(frozen=True)

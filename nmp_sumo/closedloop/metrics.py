@@ -45,11 +45,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
-from nmp_sumo.hdmap.polyline import point_polyline_distance, segments_intersect
-from nmp_sumo.hdmap.queries import RED_STATES, MapQueries
-from nmp_sumo.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
+from nmp_sumo.sensors.hdmap.polyline import point_polyline_distance, segments_intersect
+from nmp_sumo.sensors.hdmap.queries import RED_STATES, MapQueries
+from nmp_sumo.sensors.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
 from nmp_sumo.planning.route import junction_of, via_chain
-from nmp_sumo.state import Collision, WorldState
+from nmp_sumo.sim.state import Collision, WorldState
 
 STOPPED_SPEED = 0.05  # [m/s] nuPlan's stopped threshold
 TTC_THRESHOLD = 0.95  # [s] nuPlan time_to_collision_within_bound
@@ -112,7 +112,7 @@ def _ego_collisions(states, ego_id: str) -> tuple[Collision, ...]:
 
 
 def trace_from_log(log, vm: VectorMap) -> EpisodeTrace:
-    """The trace of an :class:`~nmp_sumo.log.EpisodeLog` (steps with the ego, in order)."""
+    """The trace of an :class:`~nmp_sumo.sim.log.EpisodeLog` (steps with the ego, in order)."""
     df = log.df
     steps = np.unique(df.loc[df["is_ego"], "step"].to_numpy())
     states = tuple(log.world_state(int(s)) for s in steps)

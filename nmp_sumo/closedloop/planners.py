@@ -15,7 +15,7 @@ import numpy as np
 
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.hdmap.vector import VectorMap
+from nmp_sumo.sensors.hdmap.vector import VectorMap
 from nmp_sumo.planning.acc import ACCPlanner
 from nmp_sumo.planning.base import Planner
 from nmp_sumo.planning.pdm import PDMPlanner
@@ -48,7 +48,7 @@ def check_planner(name: str, checkpoint: str | Path | None) -> None:
                             f"'nmp-sumo train --model {name}' makes one)")
         if not Path(checkpoint).is_file():
             raise UserError(f"--checkpoint: {checkpoint}: no such checkpoint file")
-        from nmp_sumo.train import checkpoint_kind
+        from nmp_sumo.model.checkpoint import checkpoint_kind
 
         kind = checkpoint_kind(checkpoint)  # a foreign or truncated file: one line, here
         want = {"nmp": "nmp", "manual": "nmp", "il": "il", "ego-motion": "ego-motion"}[name]
@@ -92,13 +92,13 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
 
         from nmp_sumo.planning.learned import planner_from_checkpoint
         from nmp_sumo.planning.nmp import nmp_planner_from_checkpoint
-        from nmp_sumo.shipped import shipped_checkpoint
+        from nmp_sumo.model.shipped import shipped_checkpoint
 
         torch.set_num_threads(1)  # one simulation per process: planners parallelise over processes
         ckpt = Path(checkpoint) if checkpoint is not None else shipped_checkpoint()
         kw = {} if commitment is None else {"commitment": commitment}
         if name == "nmp":
-            from nmp_sumo.hdmap.queries import MapQueries
+            from nmp_sumo.sensors.hdmap.queries import MapQueries
 
             planner = nmp_planner_from_checkpoint(ckpt, **kw, **({} if guard is None else {"guard": guard}),
                                                   queries=MapQueries(vm))

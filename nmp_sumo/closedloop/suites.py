@@ -30,7 +30,7 @@ from multiprocessing.connection import wait
 from pathlib import Path
 from typing import Callable
 
-from nmp_sumo.log import atomic_write_bytes
+from nmp_sumo.sim.log import atomic_write_bytes
 
 SUITES = ("traffic_light", "unprotected_left", "priority_yield", "car_following", "town")
 # summary columns: (key, how the episodes are aggregated, table header)
@@ -64,7 +64,7 @@ class Job:
 
 
 def job_spec(job: Job):
-    from nmp_sumo.scenarios import spec_for_net, spec_for_scenario
+    from nmp_sumo.sim.scenarios import spec_for_net, spec_for_scenario
 
     if job.net is not None:
         return spec_for_net(job.net, job.routes, job.seed)
@@ -87,9 +87,9 @@ def _run_job(job: Job) -> dict:
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.closedloop.metrics import TraceRecorder, episode_metrics, route_length
     from nmp_sumo.closedloop.planners import make_planner
-    from nmp_sumo.episode import LEFT_NETWORK
-    from nmp_sumo.hdmap.queries import MapQueries
-    from nmp_sumo.hdmap.vector import load_vector_map
+    from nmp_sumo.sim.episode import LEFT_NETWORK
+    from nmp_sumo.sensors.hdmap.queries import MapQueries
+    from nmp_sumo.sensors.hdmap.vector import load_vector_map
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)

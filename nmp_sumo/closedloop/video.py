@@ -1,7 +1,7 @@
 """``--video``: an MP4 (OpenCV) of one closed-loop episode seen from above, ego-centred.
 
 Each frame (one per simulation step after the ego's insertion, 10 fps = real time): the map raster
-(:func:`nmp_sumo.hdmap.viz.map_to_bgr`, with the live signal states and the ego's route), the
+(:func:`nmp_sumo.sensors.hdmap.viz.map_to_bgr`, with the live signal states and the ego's route), the
 LiDAR sweep of that step (points, coloured by height), every vehicle's box (the ego white), the
 latest plan (yellow; red when it was the brake-to-stop fallback) and, for cost-volume planners
 (``PlannedTrajectory.cost_volume`` set), the low-cost regions of each planned timestep (the
@@ -20,14 +20,14 @@ import numpy as np
 
 from nmp_sumo.config import GridConfig
 from nmp_sumo.geometry import box_corners, boxes_world_to_ego, ego_to_pixel, world_to_ego
-from nmp_sumo.hdmap.raster import MapRasterizer
-from nmp_sumo.hdmap.vector import VectorMap
-from nmp_sumo.hdmap.viz import map_to_bgr
-from nmp_sumo.lidar.raycast import cast_sweep
-from nmp_sumo.lidar.sensor import HDL64, LidarConfig
-from nmp_sumo.lidar.sweeps import points_in_ego_frame
+from nmp_sumo.sensors.hdmap.raster import MapRasterizer
+from nmp_sumo.sensors.hdmap.vector import VectorMap
+from nmp_sumo.sensors.hdmap.viz import map_to_bgr
+from nmp_sumo.sensors.lidar.raycast import cast_sweep
+from nmp_sumo.sensors.lidar.sensor import HDL64, LidarConfig
+from nmp_sumo.sensors.lidar.sweeps import points_in_ego_frame
 from nmp_sumo.planning.base import PlannedTrajectory
-from nmp_sumo.state import WorldState
+from nmp_sumo.sim.state import WorldState
 
 VIDEO_GRID = GridConfig(x_min=-24.0, x_max=56.0, y_min=-28.0, y_max=28.0, voxel=0.2)  # 400 x 280 px
 
@@ -136,7 +136,7 @@ def record_episode(job, path: str | os.PathLike) -> Path:
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.closedloop.planners import make_planner
     from nmp_sumo.closedloop.suites import job_spec
-    from nmp_sumo.hdmap.vector import load_vector_map
+    from nmp_sumo.sensors.hdmap.vector import load_vector_map
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)

@@ -17,12 +17,12 @@ from typing import Protocol
 import numpy as np
 
 from nmp_sumo.config import Preset
-from nmp_sumo.episode import run_episode
+from nmp_sumo.sim.episode import run_episode
 from nmp_sumo.geometry import boxes_world_to_ego, world_to_ego, wrap_angle
-from nmp_sumo.log import EpisodeLog, read_log
-from nmp_sumo.scenarios import EpisodeSpec, spec_for_net, spec_for_scenario, spec_for_sumocfg
-from nmp_sumo.sensors import InputRenderer
-from nmp_sumo.state import WorldState
+from nmp_sumo.sim.log import EpisodeLog, read_log
+from nmp_sumo.sim.scenarios import EpisodeSpec, spec_for_net, spec_for_scenario, spec_for_sumocfg
+from nmp_sumo.sensors.renderer import InputRenderer
+from nmp_sumo.sim.state import WorldState
 
 
 @dataclass(frozen=True)
@@ -232,7 +232,7 @@ def run_and_sample(source: str, seed: int, preset: Preset, cfg: DatasetConfig, l
     log = read_log(log_path)
     net = spec.inputs.net
     if net is None:  # a sumocfg: its net file
-        from nmp_sumo.nets import sumocfg_inputs
+        from nmp_sumo.sim.nets import sumocfg_inputs
         net = sumocfg_inputs(spec.inputs.sumocfg)[0]
     renderer = InputRenderer(preset, net, seed=seed)
     with ShardWriter(shard_path) as writer:

@@ -32,10 +32,10 @@ from nmp_sumo.dataset.build import DatasetConfig, resolve_source, run_and_sample
 from nmp_sumo.dataset.store import (FORMAT_VERSION, episode_name, file_record, read_manifest, sha256_file,
                                     write_manifest)
 from nmp_sumo.errors import ArgumentParser, UserError
-from nmp_sumo.lidar.sensor import LidarConfig
-from nmp_sumo.log import atomic_write_bytes
-from nmp_sumo.nets import nets_root
-from nmp_sumo.sensors import MAP_CHANNELS, lidar_for_preset
+from nmp_sumo.sensors.lidar.sensor import LidarConfig
+from nmp_sumo.sim.log import atomic_write_bytes
+from nmp_sumo.sim.nets import nets_root
+from nmp_sumo.sensors.renderer import MAP_CHANNELS, lidar_for_preset
 
 SPLITS = ("train", "val", "test")
 

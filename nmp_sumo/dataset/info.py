@@ -12,7 +12,7 @@ from nmp_sumo.errors import ArgumentParser
 
 from nmp_sumo.dataset.loader import open_dataset
 from nmp_sumo.dataset.store import read_manifest
-from nmp_sumo.hdmap.channels import CHANNELS
+from nmp_sumo.sensors.hdmap.channels import CHANNELS
 
 
 def summary(root: Path, probe: int = 64) -> dict:

@@ -1,5 +1,5 @@
 """The torch-side view of a dataset directory: :func:`open_dataset` -> :class:`NMPDataset` of
-:class:`nmp_sumo.sample.Sample` (the training contract), split by episode.
+:class:`nmp_sumo.dataset.sample.Sample` (the training contract), split by episode.
 
 Every shard is checked against the manifest (size + sha256) the first time it is opened; a
 mismatch is a :class:`UserError` naming the file and how to regenerate it — never a silently
@@ -17,10 +17,10 @@ import numpy as np
 from nmp_sumo.config import Preset
 from nmp_sumo.dataset.store import Shard, read_manifest, verify_file
 from nmp_sumo.errors import UserError
-from nmp_sumo.log import EpisodeLog, read_log
-from nmp_sumo.nets import nets_root
-from nmp_sumo.sample import Sample
-from nmp_sumo.state import SignalLink, WorldState
+from nmp_sumo.sim.log import EpisodeLog, read_log
+from nmp_sumo.sim.nets import nets_root
+from nmp_sumo.dataset.sample import Sample
+from nmp_sumo.sim.state import SignalLink, WorldState
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ which negative trajectories break a rule, from the HD map.
 A timestep violates when the ego footprint there leaves the drivable area, touches the solid
 yellow line (the opposite-direction divider), or the step into it crosses the stop line of a lane
 whose signal is red.  (Collisions with other vehicles' future boxes are checked by
-:func:`nmp_sumo.losses.collision_violations` from the labels.)
+:func:`nmp_sumo.model.losses.collision_violations` from the labels.)
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ import numpy as np
 
 from nmp_sumo.dataset.loader import RuleContext, resolve_net
 from nmp_sumo.geometry import ego_to_world
-from nmp_sumo.hdmap.queries import MapQueries
-from nmp_sumo.hdmap.vector import load_vector_map
+from nmp_sumo.sensors.hdmap.queries import MapQueries
+from nmp_sumo.sensors.hdmap.vector import load_vector_map
 
 _QUERIES: dict[str, MapQueries] = {}  # per process: one index per net
 

@@ -3,7 +3,7 @@
 ::
 
     DIR/manifest.json                 what was generated, and every episode's files with checksums
-    DIR/episodes/000007.log.parquet   the episode's world-state log (nmp_sumo.log), the source of truth
+    DIR/episodes/000007.log.parquet   the episode's world-state log (nmp_sumo.sim.log), the source of truth
     DIR/episodes/000007.shard.zip     its samples: labels as whole-episode arrays, sensor tensors per sample
 
 A shard is a zip (deflate) of ``.npy`` members, written with fixed member dates so the same
@@ -33,7 +33,7 @@ import numpy as np
 
 from nmp_sumo.errors import UserError
 from nmp_sumo.fileio import sha256_file
-from nmp_sumo.log import atomic_write_bytes
+from nmp_sumo.sim.log import atomic_write_bytes
 
 FORMAT_VERSION = 1
 MANIFEST = "manifest.json"

@@ -15,8 +15,8 @@ import numpy as np
 
 from nmp_sumo.config import GridConfig
 from nmp_sumo.geometry import box_corners
-from nmp_sumo.hdmap.channels import NUM_CHANNELS
-from nmp_sumo.hdmap.viz import map_to_bgr
+from nmp_sumo.sensors.hdmap.channels import NUM_CHANNELS
+from nmp_sumo.sensors.hdmap.viz import map_to_bgr
 
 RED, BLUE, CYAN, WHITE = (40, 40, 235), (235, 120, 30), (230, 230, 0), (255, 255, 255)
 
@@ -115,7 +115,7 @@ def tags(sample_inputs: np.ndarray, gt_boxes: np.ndarray, gt_valid: np.ndarray, 
     """What makes a sample worth a picture: ``red_light`` (a red signal lit within 30 m ahead in
     the ego's lane), ``queue`` (2+ vehicles ahead in the ego's lane within 30 m, at t = 0),
     ``left_turn`` (the demonstration ends > 4 m to the left, heading left)."""
-    from nmp_sumo.hdmap import channels as ch
+    from nmp_sumo.sensors.hdmap import channels as ch
 
     out: set[str] = set()
     if map_channels == NUM_CHANNELS:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from nmp_sumo.anchors import iou_matrix
+from nmp_sumo.model.anchors import iou_matrix
 
 FORECAST_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] Table 1's columns
 KINDS = ("along", "across", "l1", "l2")

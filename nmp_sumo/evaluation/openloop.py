@@ -32,21 +32,24 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from nmp_sumo.baselines.manual_cost import ManualCostConfig, fill_boxes, plan_manual, road_mask
+from nmp_sumo.model.baselines.manual_cost import ManualCostConfig, fill_boxes, plan_manual, road_mask
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation import report as rp
-from nmp_sumo.evaluation.detection import (DetectionAccumulator, DetectionConfig, OrientationAccumulator,
-                                           decode_detections)
+from nmp_sumo.evaluation.detection import DetectionAccumulator, OrientationAccumulator
+from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.evaluation.figures import figure4, tags
 from nmp_sumo.evaluation.forecasting import ForecastAccumulator
 from nmp_sumo.evaluation.planning_metrics import LaneFn, PlanningAccumulator
 from nmp_sumo.geometry import ego_to_world, world_to_ego
-from nmp_sumo.lidar.viz import save_png
-from nmp_sumo.sample import Sample, SampleDataset, SyntheticDataset, collate
-from nmp_sumo.sampler import plan
-from nmp_sumo.train import TrainConfig, check_dataset, in_channels, load_checkpoint, synthetic_count, \
-    predict_positions, select_channels
+from nmp_sumo.sensors.lidar.viz import save_png
+from nmp_sumo.dataset.loader import RuleContext
+from nmp_sumo.dataset.rules import queries_for
+from nmp_sumo.dataset.sample import Sample, SampleDataset, SyntheticDataset, collate
+from nmp_sumo.model.sampler import plan
+from nmp_sumo.model.config import TrainConfig
+from nmp_sumo.model.checkpoint import check_dataset, in_channels, load_checkpoint, predict_positions, select_channels
+from nmp_sumo.training.train import synthetic_count
 
 SPLITS = ("train", "val", "test", "all")
 
@@ -220,11 +223,6 @@ def open_split(spec: str, split: str, preset: Preset) -> SampleDataset:
 def lane_fn_for(sample: Sample) -> LaneFn | None:
     """The solid-yellow test of a dataset sample (its net and ego pose), None without a map."""
     ctx = sample.violation_context
-    try:
-        from nmp_sumo.dataset.loader import RuleContext
-        from nmp_sumo.dataset.rules import queries_for
-    except ImportError:
-        return None
     if not isinstance(ctx, RuleContext):
         return None
     q = queries_for(ctx.net)
@@ -246,11 +244,11 @@ class _ACC:
         self._planners: dict[str, object] = {}
 
     def plan(self, sample: Sample, time) -> tuple[np.ndarray, bool]:
-        from nmp_sumo.hdmap.vector import load_vector_map
+        from nmp_sumo.sensors.hdmap.vector import load_vector_map
         from nmp_sumo.planning.acc import ACCPlanner
         from nmp_sumo.planning.base import PlannerInput
         from nmp_sumo.planning.fallback import brake_to_stop
-        from nmp_sumo.state import EgoState
+        from nmp_sumo.sim.state import EgoState
 
         episode, step, vid = sample.key
         net = str(self.ds.net(sample.key))

@@ -11,7 +11,7 @@ For each plan -- ``T`` ego positions ``(T, 2)`` [m] in the current ego frame at 
   the heading of the plan's direction of motion (:func:`plan_headings`).
 - **Lane violation at t**: percentage of plans whose footprint touches or crosses a solid yellow
   (opposite-direction) line at any output step ``0 < s <= t``; the test is a callable
-  (:data:`LaneFn`) so that the map query (:meth:`nmp_sumo.hdmap.queries.MapQueries.touches_solid_yellow`)
+  (:data:`LaneFn`) so that the map query (:meth:`nmp_sumo.sensors.hdmap.queries.MapQueries.touches_solid_yellow`)
   or hand-made segments plug in.
 
 Step 0 is left out of both rates: every planner starts from the same recorded pose, so a

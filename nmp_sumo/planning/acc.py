@@ -25,10 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nmp_sumo.hdmap.vector import VectorMap
+from nmp_sumo.sensors.hdmap.vector import VectorMap
 from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.route import RouteFollower, RoutePath
-from nmp_sumo.state import WorldState
+from nmp_sumo.sim.state import WorldState
 
 STOP_STATES = frozenset("rRu")
 AMBER_STATES = frozenset("yY")

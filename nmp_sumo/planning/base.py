@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nmp_sumo.state import EgoState, WorldState
+from nmp_sumo.sim.state import EgoState, WorldState
 
 
 @dataclass(frozen=True)
@@ -19,7 +19,7 @@ class PlannerInput:
     """What a planner may see at one replanning step.
 
     ``world`` is the simulator's ground truth (rule-based planners use it: ACC, PDM); learned
-    planners use ``inputs`` (the sensor + map tensor, :mod:`nmp_sumo.sensors`) and ``history``.
+    planners use ``inputs`` (the sensor + map tensor, :mod:`nmp_sumo.sensors.renderer`) and ``history``.
     """
 
     time: float  # [s] simulation time

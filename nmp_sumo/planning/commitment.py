@@ -72,7 +72,7 @@ class PlanCommitment:
         return pos, direction[k]
 
     def for_input(self, inp, time_cfg):
-        """The ``extra_cost`` callable for :func:`nmp_sumo.sampler.plan` at planner input ``inp``
+        """The ``extra_cost`` callable for :func:`nmp_sumo.model.sampler.plan` at planner input ``inp``
         (``time_cfg``: the preset's :class:`~nmp_sumo.config.TimeConfig`)."""
         rel_t = np.asarray(time_cfg.plan_times, np.float64)
         ego_xy = np.array([inp.ego.x, inp.ego.y], np.float64)

@@ -1,7 +1,7 @@
 """The fallback plan: brake to a stop along the current heading.
 
 Used by the closed loop when a planner raises, returns NaN / Inf, or returns an infeasible plan;
-the ego is then commanded to stop (:meth:`nmp_sumo.simulation.Session.command_ego` with
+the ego is then commanded to stop (:meth:`nmp_sumo.sim.session.Session.command_ego` with
 ``None``: the tracker brakes holding its wheel), and this plan is what the log and the video show.
 """
 

@@ -46,7 +46,7 @@ import numpy as np
 from numba import njit
 
 from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_corners, world_to_ego
-from nmp_sumo.sampler import SamplerConfig
+from nmp_sumo.model.sampler import SamplerConfig
 
 
 @dataclass(frozen=True)

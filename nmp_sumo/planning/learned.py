@@ -2,7 +2,7 @@
 
 Each implements only :meth:`nmp_sumo.planning.base.Planner.plan`, from what a learned planner may
 see: ``PlannerInput.history`` (past ego poses in the world, every ``sweep_dt``, newest last),
-``PlannerInput.inputs`` (the ``(Z*T' + M, H, W)`` sensor + map tensor of :mod:`nmp_sumo.sensors`)
+``PlannerInput.inputs`` (the ``(Z*T' + M, H, W)`` sensor + map tensor of :mod:`nmp_sumo.sensors.renderer`)
 and the ego's own speed / curvature.  Plans come back in the world frame at ``0, dt, ...,
 horizon``.  Build them from a checkpoint alone with :func:`planner_from_checkpoint`.
 
@@ -19,15 +19,16 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from nmp_sumo.baselines.manual_cost import ManualCostConfig, plan_manual, road_mask
+from nmp_sumo.model.baselines.manual_cost import ManualCostConfig, plan_manual, road_mask
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
+from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.geometry import ego_to_world, world_to_ego
-from nmp_sumo.model import for_inference
+from nmp_sumo.model.network import for_inference
 from nmp_sumo.planning.base import Planner, PlannerInput, PlannedTrajectory
 from nmp_sumo.planning.commitment import PlanCommitment
-from nmp_sumo.train import TrainConfig, load_checkpoint, select_channels
+from nmp_sumo.model.config import TrainConfig
+from nmp_sumo.model.checkpoint import load_checkpoint, select_channels
 
 
 def ego_past_from_history(history: np.ndarray, num_past: int) -> np.ndarray:

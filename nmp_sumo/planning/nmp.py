@@ -19,17 +19,18 @@ import torch
 
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
-from nmp_sumo.evaluation.detection import DetectionConfig, decode_detections
-from nmp_sumo.model import for_inference
+from nmp_sumo.model.decode import DetectionConfig, decode_detections
+from nmp_sumo.model.network import for_inference
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.planning.guard import (GuardConfig, ObstacleMemory, align_to_lanes, hit_counts,
                                      lidar_hits, lidar_points, red_line_crossings)
 from nmp_sumo.planning.learned import _Learned
-from nmp_sumo.sampler import SamplerConfig
-from nmp_sumo.sampler import plan as sample_and_plan
-from nmp_sumo.sensors import lidar_for_preset
-from nmp_sumo.train import TrainConfig, load_checkpoint
+from nmp_sumo.model.sampler import SamplerConfig
+from nmp_sumo.model.sampler import plan as sample_and_plan
+from nmp_sumo.sensors.renderer import lidar_for_preset
+from nmp_sumo.model.config import TrainConfig
+from nmp_sumo.model.checkpoint import load_checkpoint
 
 
 # [cost / m^2] closed-loop plan commitment (:mod:`nmp_sumo.planning.commitment`); 0 = the paper's

@@ -30,8 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
-from nmp_sumo.hdmap.queries import MapQueries
-from nmp_sumo.hdmap.vector import VectorMap
+from nmp_sumo.sensors.hdmap.queries import MapQueries
+from nmp_sumo.sensors.hdmap.vector import VectorMap
 from nmp_sumo.planning.acc import IDMConfig, find_obstacles, idm_rollout, path_to_xy
 from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.route import RouteFollower

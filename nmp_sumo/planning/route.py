@@ -22,7 +22,7 @@ from typing import Sequence
 
 import numpy as np
 
-from nmp_sumo.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
+from nmp_sumo.sensors.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
 
 
 @dataclass(frozen=True)

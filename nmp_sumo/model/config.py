@@ -1,0 +1,138 @@
+"""The configuration a model is trained with, which its checkpoint carries (nanoGPT's habit): the
+network's kind and input, the optimizer's schedule and the loss; ``--set key=value`` parsing.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from nmp_sumo.config import get_preset
+from nmp_sumo.errors import UserError
+from nmp_sumo.model.losses import LossConfig
+
+MODELS = ("nmp", "ego-motion", "il")  # what ``TrainConfig.model`` may name
+
+
+TRAINABLE = ("all", "perception_heads")
+PERCEPTION_HEADS = ("cls_head", "reg_head")  # the NMP's modules that perception_heads trains
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything about a training run except the sizes (those are the preset's)."""
+
+    preset: str = "cpu"
+    model: str = "nmp"  # "nmp", "ego-motion" or "il" (the learned baselines)
+    seed: int = 0
+    steps: int = 20_000  # optimizer steps
+    batch_size: int = 8  # global batch (split over DDP processes)
+    lr: float = 1e-3  # peak learning rate
+    weight_decay: float = 1e-4
+    warmup_steps: int = 200  # linear warm-up, then cosine decay to min_lr_ratio * lr
+    min_lr_ratio: float = 0.05
+    grad_clip: float = 10.0  # max global grad norm
+    val_every: int = 1000  # steps (0 = never)
+    val_batches: int = 10
+    ckpt_every: int = 1000  # steps (last.pt is also written at the end)
+    num_workers: int = 0  # DataLoader worker processes
+    detection_only: bool = False  # ablation: no planning loss
+    planning_only: bool = False  # ablation: no perception loss
+    input_sweeps: int = 0  # 0 = the preset's T'; fewer = the "5 sweeps" ablation
+    map_channels: int = 0  # M; 0 = take it from the dataset
+    plan_samples: int = 1000  # candidates per validation plan
+    init_from: str = ""  # checkpoint whose weights start this run (fine-tuning); "" = random init
+    # what the optimizer updates: "all", or "perception_heads" (only the detection / forecast
+    # heads; backbone and cost head frozen, their BatchNorm statistics too, so a fine-tune from
+    # ``init_from`` leaves the cost volume -- the planner -- bit-identical; needs detection_only)
+    trainable: str = "all"
+    # the detector's operating point: detections at least this probable are the ones kept for
+    # Table 1 (forecasting) and as the Manual-cost baseline's obstacles; it travels with the
+    # checkpoint (``export_checkpoint(..., det_threshold=...)`` sets it from a validation eval)
+    det_threshold: float = 0.5
+    tensorboard: bool = True
+    progress: bool = True
+    loss: LossConfig = field(default_factory=LossConfig)
+
+    def __post_init__(self) -> None:
+        get_preset(self.preset)
+        if self.model not in MODELS:
+            raise ValueError(f"model: unknown model {self.model!r}, expected one of {', '.join(MODELS)}")
+        if self.model != "nmp" and (self.detection_only or self.planning_only):
+            raise ValueError(f"model: detection_only / planning_only are NMP ablations, not for "
+                             f"{self.model!r}")
+        for name in ("steps", "batch_size", "val_batches", "plan_samples"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name}: must be >= 1, got {getattr(self, name)}")
+        for name in ("warmup_steps", "val_every", "ckpt_every", "num_workers", "input_sweeps",
+                     "map_channels"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
+        if self.lr <= 0:
+            raise ValueError(f"lr: must be > 0, got {self.lr}")
+        if not 0 <= self.det_threshold <= 1:
+            raise ValueError(f"det_threshold: must be in [0, 1], got {self.det_threshold}")
+        if self.detection_only and self.planning_only:
+            raise ValueError("detection_only: cannot be combined with planning_only")
+        if self.trainable not in TRAINABLE:
+            raise ValueError(f"trainable: expected one of {', '.join(TRAINABLE)}, got {self.trainable!r}")
+        if self.trainable == "perception_heads" and (self.model != "nmp" or not self.detection_only):
+            raise ValueError("trainable: perception_heads trains only the NMP's perception header; "
+                             "it needs model=nmp and detection_only=true")
+        if self.trainable == "perception_heads" and not self.init_from:
+            raise ValueError("trainable: perception_heads fine-tunes a trained model; it needs init_from")
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @staticmethod
+    def from_dict(d: dict) -> "TrainConfig":
+        d = dict(d)
+        loss = dict(d.pop("loss"))
+        loss["reg_weights"] = tuple(loss["reg_weights"])
+        return TrainConfig(**d, loss=LossConfig(**loss))
+
+
+
+def _convert(name: str, typ: str, text: str):
+    t = typ.replace(" ", "")
+    try:
+        if t == "bool":
+            low = text.lower()
+            if low not in ("true", "false", "1", "0", "yes", "no"):
+                raise ValueError
+            return low in ("true", "1", "yes")
+        if t == "int":
+            return int(text)
+        if t == "float":
+            return float(text)
+        if t.startswith("tuple[float"):
+            return tuple(float(v) for v in text.split(","))
+        return text
+    except ValueError:
+        raise UserError(f"--set {name}: {text!r} is not a valid {typ}") from None
+
+
+def apply_overrides(cfg: TrainConfig, items: list[str]) -> TrainConfig:
+    """``key=value`` (``loss.key=value`` for the loss) -> a new config; unknown keys: UserError."""
+    top = {f.name: f for f in dataclasses.fields(TrainConfig) if f.name != "loss"}
+    lossf = {f.name: f for f in dataclasses.fields(LossConfig)}
+    changes, loss_changes = {}, {}
+    for item in items:
+        if "=" not in item:
+            raise UserError(f"--set: expected key=value, got {item!r}")
+        key, text = item.split("=", 1)
+        key = key.strip()
+        if key.startswith("loss.") and key[5:] in lossf:
+            loss_changes[key[5:]] = _convert(key, str(lossf[key[5:]].type), text)
+        elif key in top:
+            changes[key] = _convert(key, str(top[key].type), text)
+        else:
+            known = sorted(top) + sorted(f"loss.{k}" for k in lossf)
+            raise UserError(f"--set: unknown key {key!r} (known: {', '.join(known)})")
+    try:
+        loss = dataclasses.replace(cfg.loss, **loss_changes)
+        return dataclasses.replace(cfg, **changes, loss=loss)
+    except ValueError as e:
+        raise UserError(str(e)) from None
+
+

@@ -1,0 +1,198 @@
+"""Running one episode: warm up the traffic, insert the ego, stage the scenario, step, log.
+
+:func:`run_episode` never raises for a SUMO failure inside the episode: the episode ends, its
+reason is recorded in the result and in the log's metadata.  User mistakes found while setting
+up (no drivable ego route) are :class:`~nmp_sumo.errors.UserError`.  A ``controller`` callback —
+the closed loop's planner — may command the ego each step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from nmp_sumo.errors import UserError
+from nmp_sumo.sim.log import LogWriter
+from nmp_sumo.sim.scenarios import EpisodeSpec
+from nmp_sumo.sim.session import Session, SimConfig, SimulationError
+from nmp_sumo.sim.state import Collision, WorldState
+
+Controller = Callable[[Session, WorldState], None]
+
+# The externally driven ego ended up on no lane at all: SUMO's moveToXY (keepRoute=2) found no
+# lane within its search distance of the commanded pose (about 3 m off the lane's edge, or a gap
+# between a junction's internal lanes).  The episode ends there, as a CARLA route ends on a route
+# deviation: stepping on would have SUMO re-map the ego onto whatever internal lane is nearest
+# and, after it leaves that one, crash the process (a segfault in simulationStep, SUMO issues
+# #12063 / #12065 family).
+LEFT_NETWORK = "left_network"
+
+
+@dataclass
+class EpisodeResult:
+    """What happened in one episode."""
+
+    name: str
+    seed: int
+    status: str  # 'ok' or 'error'
+    reason: str = ""
+    steps: int = 0
+    ego_route: tuple[str, ...] = ()
+    ego_arrived: bool = False
+    route_completion: float = 0.0  # distance driven / route length, 1.0 on arrival
+    ego_collisions: list[Collision] = field(default_factory=list)
+    red_light_stops: int = 0  # times the ego stopped within 80 m of a red signal (at the line or queued)
+    red_light_violations: int = 0  # times the ego passed a signal whose link was red
+    staged: list[str] = field(default_factory=list)
+    log: Path | None = None
+    steps_to_arrival: int = -1  # steps after the ego's insertion until it arrived (-1: it did not)
+    depart_step: int = -1  # steps after the ego's insertion until it appeared in the state
+    # why the episode ended before its duration other than by arriving: '' or LEFT_NETWORK
+    terminated: str = ""
+
+    def summary(self) -> dict:
+        return {"name": self.name, "seed": self.seed, "status": self.status, "reason": self.reason,
+                "steps": self.steps, "ego_arrived": self.ego_arrived,
+                "route_completion": round(self.route_completion, 4),
+                "ego_collisions": len(self.ego_collisions), "red_light_stops": self.red_light_stops,
+                "red_light_violations": self.red_light_violations, "staged": self.staged,
+                "terminated": self.terminated,
+                "log": str(self.log) if self.log else None}
+
+
+def _stage_signal(session: Session, ego_id: str, kind: str) -> str:
+    """Time the ego's next signal: ``red_on_arrival`` jumps it to the start of the red run of
+    the ego's link (so the ego meets a red and later a green); ``permissive_on_arrival`` to the
+    start of its permissive-green ('g') run."""
+    nxt = session.next_signal(ego_id)
+    if nxt is None:
+        return f"{kind}: no signal ahead of the ego"
+    tls, link, dist, _ = nxt
+    phases = session.signal_phases(tls)
+    want = "rR" if kind == "red_on_arrival" else "g"
+    n = len(phases)
+    for k in range(n):
+        cur = phases[k][0][link] if link < len(phases[k][0]) else ""
+        prev = phases[k - 1][0][link] if link < len(phases[k - 1][0]) else ""
+        if cur in want and prev not in want:
+            session.set_signal_phase(tls, k)
+            return f"{kind}: {tls} link {link} set to phase {k} ({dist:.0f} m ahead)"
+    return f"{kind}: {tls} link {link} never shows {want!r}"
+
+
+def _stage_cut_in(session: Session, st: WorldState) -> str:
+    """Make the nearest vehicle ahead in a neighbouring lane of the ego's edge change into the
+    ego's lane."""
+    ego = st.ego
+    if ego is None or not ego.lane or ego.lane.startswith(":"):
+        return "cut_in: ego not on a normal lane"
+    edge, idx = ego.lane.rsplit("_", 1)
+    a = st.actors
+    c, s = np.cos(ego.heading), np.sin(ego.heading)
+    best, best_d = None, np.inf
+    for i in range(len(a)):
+        lane = str(a.lane[i])
+        if i == st.ego_index or not lane.startswith(edge + "_") or lane == ego.lane:
+            continue
+        d = c * (a.x[i] - ego.x) + s * (a.y[i] - ego.y)
+        if 6.0 < d < 30.0 and d < best_d:
+            best, best_d = i, d
+    if best is None:
+        return "cut_in: no neighbour 6-30 m ahead"
+    session.change_lane(str(a.ids[best]), int(idx), duration=2.0)
+    return f"cut_in: {a.ids[best]} into lane {ego.lane} {best_d:.1f} m ahead"
+
+
+def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_mode: str = "human",
+                steps: int | None = None, controller: Controller | None = None,
+                sim_cfg: SimConfig | None = None, on_step: Callable[[WorldState], None] | None = None
+                ) -> EpisodeResult:
+    """Run one episode; ``steps`` (default ``duration / dt``) are counted from the ego's departure."""
+    sim_cfg = sim_cfg or SimConfig()
+    res = EpisodeResult(spec.name, int(seed), "ok")
+    writer = LogWriter({**spec.describe(), "seed": int(seed), "ego_mode": ego_mode})
+    session = None
+    try:
+        session = Session(spec.inputs, seed, sim_cfg)
+        writer.set_tls_links(session.tls_links)
+        dt = session.dt
+        while session.time + 1e-9 < spec.depart_time:
+            session.step(observe=False)  # warm-up: nobody reads this traffic yet
+            if session.min_expected_vehicles() == 0 and session.time > 1.0:
+                break
+        route = spec.ego_route
+        if route is None:
+            route = session.random_route(np.random.default_rng(seed))
+            if not route:
+                raise UserError(f"{spec.inputs.net or spec.inputs.sumocfg}: no drivable route for the "
+                                "ego (no two connected edges that a passenger car may use)")
+        res.ego_route = tuple(route)
+        route_len = max(session.route_length(route), 1e-6)
+        session.add_ego(route, mode=ego_mode, depart_lane=spec.depart_lane, depart_pos=spec.depart_pos)
+        n_steps = steps if steps is not None else int(round(spec.duration / dt))
+        driven = 0.0
+        t_depart = None
+        prev_sig = None
+        stopped_at = None
+        for _ in range(n_steps):
+            st = session.step()
+            res.steps += 1
+            if st.ego is None:
+                if t_depart is not None:  # it was there and left: it reached its route's end
+                    res.ego_arrived = True
+                    res.steps_to_arrival = res.steps
+                    break
+                writer.append(st)
+                continue
+            if t_depart is None:
+                t_depart = st.time
+                res.depart_step = res.steps
+                if spec.signal:
+                    res.staged.append(_stage_signal(session, st.ego.id, spec.signal))
+            if spec.cut_in_after is not None and not any(s.startswith("cut_in") for s in res.staged) \
+                    and st.time - t_depart >= spec.cut_in_after:
+                res.staged.append(_stage_cut_in(session, st))
+            writer.append(st)
+            if on_step is not None:
+                on_step(st)
+            driven += st.ego.speed * dt
+            if st.ego.mode == "external" and driven >= route_len:
+                # SUMO does not end an externally driven (moveToXY) vehicle's route: the ego has
+                # arrived once it has driven its route's length
+                res.ego_arrived = True
+                res.steps_to_arrival = res.steps
+                break
+            for c in st.collisions:
+                if st.ego.id in (c.id_a, c.id_b) and all(
+                        {c.id_a, c.id_b} != {e.id_a, e.id_b} for e in res.ego_collisions):
+                    res.ego_collisions.append(c)
+            sig = session.next_signal(st.ego.id)
+            if prev_sig is not None and (sig is None or sig[:2] != prev_sig[:2]):
+                if prev_sig[3] in "rR" and prev_sig[2] < 5.0:
+                    res.red_light_violations += 1
+            if sig is not None and sig[3] in "rR" and st.ego.speed < 0.1 and sig[2] < 80.0:
+                if stopped_at != sig[:2]:
+                    res.red_light_stops += 1
+                    stopped_at = sig[:2]
+            prev_sig = sig
+            if st.ego.off_network:
+                res.terminated = LEFT_NETWORK
+                break
+            if controller is not None:
+                controller(session, st)
+        res.route_completion = 1.0 if res.ego_arrived else min(1.0, driven / route_len)
+    except SimulationError as e:
+        res.status, res.reason = "error", str(e)
+    finally:
+        if session is not None:
+            events = list(session.collision_events)
+            routes = dict(session.vehicle_routes)
+            session.close()
+        else:
+            events, routes = [], {}
+    if log_path is not None:
+        res.log = writer.write(log_path, events, res.status, res.reason, routes)
+    return res

@@ -1,0 +1,181 @@
+"""Scenarios: a net, its demand, the ego's spawn and route, a duration and what counts as success.
+
+Shipped scenarios live in :data:`SCENARIOS`; any other SUMO net is resolved by
+:func:`spec_for_net` (``--net FILE [--routes FILE]``: random demand from the wheel's
+``randomTrips.py`` when no routes are given, and a random valid ego route) or
+:func:`spec_for_sumocfg` (``--sumocfg FILE``: the demand, signal programs and vehicle types it
+names, plus a random valid ego route).  Everything is deterministic per seed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from nmp_sumo.errors import UserError
+from nmp_sumo.sim.nets import check_sumo_file, get_net, nets_root, sumocfg_inputs
+from nmp_sumo.sim.session import SumoInputs
+
+
+@dataclass(frozen=True)
+class Success:
+    """What counts as success for an episode."""
+
+    min_route_completion: float = 0.9  # fraction of the ego's route driven
+    max_ego_collisions: int = 0  # collisions involving the ego
+    no_red_light: bool = True  # the ego never crosses a stop line on red
+
+    def describe(self) -> str:
+        parts = [f"route completion >= {self.min_route_completion:.0%}"]
+        parts.append("no collision" if self.max_ego_collisions == 0 else
+                     f"<= {self.max_ego_collisions} collisions")
+        if self.no_red_light:
+            parts.append("no red-light violation")
+        return ", ".join(parts)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A shipped scenario on a bundled net."""
+
+    name: str
+    tests: str  # one line: what it tests
+    net: str  # bundled net name (sumo_nets/catalog.json)
+    ego_routes: tuple[str, ...]  # catalog route names; the seed picks one
+    duration: float  # [s] simulated after the ego departs
+    signal: str = ""  # '' | 'red_on_arrival' | 'permissive_on_arrival': staged signal timing
+    cut_in_after: float | None = None  # [s] after departure: a neighbour cuts in ahead of the ego
+    success: Success = field(default_factory=Success)
+
+
+SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
+    Scenario("traffic_light", "approach a red light, stop at the line, go on green",
+             "grid_town", ("traffic_light",), duration=100.0, signal="red_on_arrival"),
+    Scenario("unprotected_left", "turn left on a permissive green, yielding to oncoming traffic",
+             "unprotected_left", ("left_turn",), duration=60.0, signal="permissive_on_arrival"),
+    Scenario("priority_yield", "minor road yields to cross traffic at an unsignalised junction",
+             "priority_junction", ("minor_to_major",), duration=60.0),
+    Scenario("car_following", "dense queue with stop-and-go and a cut-in ahead of the ego",
+             "arterial", ("queue",), duration=60.0, cut_in_after=6.0),
+    Scenario("town", "random routes through dense grid-town traffic with signals and turns",
+             "grid_town", ("town_eastbound_turns", "town_northbound_turns", "town_westbound_turns",
+                           "town_southbound_turns"), duration=90.0,
+             success=Success(min_route_completion=0.6)),
+)}
+
+
+def get_scenario(name: str) -> Scenario:
+    if name not in SCENARIOS:
+        raise UserError(f"scenario: unknown scenario {name!r}, expected one of {', '.join(SCENARIOS)}")
+    return SCENARIOS[name]
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """Everything one episode needs, resolved to files."""
+
+    name: str  # scenario name, or the net / sumocfg file stem
+    inputs: SumoInputs
+    ego_route: tuple[str, ...] | None  # None: a random valid route (seeded)
+    depart_time: float  # [s] when the ego is inserted (after the warm-up)
+    duration: float  # [s] simulated after the ego departs
+    depart_lane: str = "best"
+    depart_pos: str = "base"
+    signal: str = ""
+    cut_in_after: float | None = None
+    success: Success = field(default_factory=Success)
+
+    def describe(self) -> dict:
+        return {"name": self.name, "net": str(self.inputs.net or ""),
+                "sumocfg": str(self.inputs.sumocfg or ""),
+                "routes": [str(p) for p in self.inputs.routes],
+                "ego_route": list(self.ego_route) if self.ego_route else None,
+                "depart_time": self.depart_time, "duration": self.duration, "signal": self.signal,
+                "cut_in_after": self.cut_in_after}
+
+
+def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
+    """The episode of scenario ``name`` for ``seed`` (the seed picks the ego route among the
+    scenario's routes; SUMO's seed varies the traffic)."""
+    sc = get_scenario(name)
+    net = get_net(sc.net)
+    routes = [net.ego_routes[r] for r in sc.ego_routes if r in net.ego_routes]
+    if not routes:
+        raise UserError(f"scenario {name}: net {sc.net} has none of the ego routes {list(sc.ego_routes)}")
+    r = routes[seed % len(routes)]
+    return EpisodeSpec(sc.name, SumoInputs(net=net.net, routes=net.routes, additional=net.additional),
+                       r.edges, r.depart_time, sc.duration, r.depart_lane, r.depart_pos,
+                       sc.signal, sc.cut_in_after, sc.success)
+
+
+def _cache_dir() -> Path:
+    d = Path(os.environ.get("NMP_SUMO_CACHE", Path.home() / ".cache" / "nmp_sumo"))
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def random_demand(net: Path, seed: int, end: float = 3600.0, density: float = 40.0) -> Path:
+    """Random trips for ``net`` from the wheel's ``randomTrips.py`` (cached by net hash + seed).
+
+    ``density``: insertions per hour per km of lane.  Uses the bundled vehicle-type mix.
+    """
+    digest = hashlib.sha256(net.read_bytes()).hexdigest()[:16]
+    out = _cache_dir() / f"trips_{digest}_{seed}_{int(end)}_{density:g}.rou.xml"
+    if out.is_file():
+        return out
+    import sumo  # the eclipse-sumo wheel: its tools/ ships randomTrips.py
+
+    tool = Path(sumo.SUMO_HOME) / "tools" / "randomTrips.py"
+    tmp = out.with_suffix(f".{os.getpid()}.tmp.xml")
+    vtypes = vtypes_file()
+    cmd = [sys.executable, str(tool), "-n", str(net), "-o", str(tmp), "--seed", str(seed),
+           "-b", "0", "-e", f"{end:g}", "--insertion-density", f"{density:g}",
+           "--fringe-factor", "5", "--allow-fringe", "--min-distance", "150", "--validate",
+           "--edge-permission", "passenger", "--trip-attributes", 'type="mix" departLane="best" departSpeed="max"',
+           "--additional-files", str(vtypes), "--remove-loops"]
+    side = tmp.with_suffix(".routes.xml")  # randomTrips' own routed output; not kept
+    cmd += ["-r", str(side)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp.parent)
+    finally:
+        for extra in (side, side.with_suffix(".alt.xml")):
+            extra.unlink(missing_ok=True)
+    if proc.returncode != 0 or not tmp.exists():
+        msg = " ".join((proc.stderr or proc.stdout).split())[-200:]
+        raise UserError(f"{net}: could not generate random demand ({msg or 'randomTrips failed'})")
+    os.replace(tmp, out)
+    return out
+
+
+def vtypes_file() -> Path:
+    """The bundled vehicle-type mix (``mix`` distribution and the ``ego`` type)."""
+    p = nets_root() / "vtypes.add.xml"
+    if not p.is_file():
+        raise UserError(f"{p}: the bundled vehicle types are missing (set NMP_SUMO_NETS)")
+    return p
+
+
+def spec_for_net(net: str | Path, routes: str | Path | None, seed: int,
+                 duration: float = 60.0, depart_time: float = 60.0) -> EpisodeSpec:
+    """An episode on a user's net: given demand, or random demand; a random ego route."""
+    netp = check_sumo_file(net, "net")
+    if routes is not None:
+        route_files = (check_sumo_file(routes, "routes"),)
+    else:
+        route_files = (random_demand(netp, seed),)
+    return EpisodeSpec(netp.name.split(".")[0], SumoInputs(net=netp, routes=route_files,
+                       additional=(vtypes_file(),)), None, depart_time, duration)
+
+
+def spec_for_sumocfg(cfg: str | Path, seed: int, duration: float = 60.0,
+                     depart_time: float = 120.0) -> EpisodeSpec:
+    """An episode from a ``.sumocfg`` (its demand, signals, types) with a random ego route."""
+    p = check_sumo_file(cfg, "configuration")
+    sumocfg_inputs(p)  # validates every file it names, with errors naming them
+    return EpisodeSpec(p.name.split(".")[0], SumoInputs(sumocfg=p, additional=()), None,
+                       depart_time, duration)
+

@@ -1,0 +1,1 @@
+"""The training stage: the training loop and its command line."""

@@ -1,0 +1,490 @@
+"""End-to-end training of the Neural Motion Planner (paper section 3.3).
+
+    nmp-sumo train --data DIR --preset cpu --out RUN [--resume] [--steps N] [--set key=value ...]
+    nmp-sumo train --model ego-motion --data DIR --preset cpu --out RUN_EGO   # the baselines of
+    nmp-sumo train --model il --data DIR --preset cpu --out RUN_IL            # paper section 4.1
+    torchrun --nproc_per_node 2 training/train.py --data synthetic:64 --preset tiny --out RUN
+
+``--model`` picks what is trained: ``nmp`` (the default, the paper's model and loss), ``ego-motion``
+(:class:`nmp_sumo.model.baselines.ego_motion.EgoMotionMLP`) or ``il``
+(:class:`nmp_sumo.model.baselines.il.ILPlanner`); the baselines are trained with the imitation loss
+(mean squared error of the future positions, logged as ``planning``; ``cls`` and ``reg`` are 0)
+and share the checkpoints, resume, validation and TensorBoard logs of the NMP.
+
+``--data DIR`` opens the dataset directory's ``train`` and ``val`` splits
+(:func:`nmp_sumo.dataset.open_dataset`) and uses its rule violations for the gamma term;
+``--data synthetic:N`` trains on N samples of :class:`nmp_sumo.dataset.sample.SyntheticDataset` (tests and
+benchmarks only).  ``--set`` takes any :class:`TrainConfig` field (``lr=3e-4``) or loss field
+(``loss.use_gamma=false``); the paper's Table 2 ablations are ``detection_only=true``,
+``planning_only=true``, ``input_sweeps=5`` and ``loss.use_gamma=false``.  ``trainable=perception_heads``
+(with ``detection_only=true`` and ``init_from``) fine-tunes only the detection / forecast heads and
+leaves the cost volume bit-identical.
+
+Writes under ``RUN/``: ``step_XXXXXX.pt`` every ``ckpt_every`` steps and ``last.pt`` (atomically;
+each carries the preset, the train config, the step, model / optimizer / scheduler / RNG state),
+``losses.jsonl`` (one line per step), ``val.jsonl`` and TensorBoard logs in ``RUN/tb``.
+
+Determinism: the model is initialised from ``seed``; the global batch of step ``s`` is a slice of
+a seeded permutation of the dataset, and the negatives of sample ``i`` at step ``s`` come from
+the seed ``(seed, s, i)`` -- so a resumed run and a DDP run (each of R processes takes a 1/R slice
+of the same global batch; BatchNorm statistics are synchronized) follow the same trajectory.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.distributed as dist
+
+from nmp_sumo.config import Preset, get_preset
+from nmp_sumo.dataset import open_dataset
+from nmp_sumo.dataset.rules import rule_violations
+from nmp_sumo.dataset.sample import Batch, SampleDataset, SyntheticDataset, collate
+from nmp_sumo.errors import UserError
+from nmp_sumo.model.anchors import build_targets, make_anchors
+from nmp_sumo.model.baselines.ego_motion import imitation_loss
+from nmp_sumo.model.checkpoint import build_model, check_dataset, in_channels, predict_positions, \
+    read_checkpoint, rescaled_init, run_preset, save_checkpoint, select_channels
+from nmp_sumo.model.config import MODELS, PERCEPTION_HEADS, TrainConfig, apply_overrides
+from nmp_sumo.model.losses import Losses, Negatives, ViolationFn, flatten_logits, sample_negatives, \
+    stack_targets, total_loss
+from nmp_sumo.model.sampler import plan
+
+
+def apply_trainable(model: torch.nn.Module, cfg: "TrainConfig") -> None:
+    """Freeze what ``cfg.trainable`` leaves out (``requires_grad``; call once, before the optimizer)."""
+    if cfg.trainable == "perception_heads":
+        for name, p in model.named_parameters():
+            p.requires_grad_(name.split(".")[0] in PERCEPTION_HEADS)
+
+
+def train_mode(model: torch.nn.Module, cfg: "TrainConfig") -> None:
+    """``model.train()``, with the frozen modules kept in eval mode (BatchNorm statistics fixed)."""
+    model.train()
+    if cfg.trainable == "perception_heads":
+        for name, mod in model.named_children():
+            if name not in PERCEPTION_HEADS:
+                mod.eval()
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    step: int  # optimizer steps completed
+    losses: list[float]  # total training loss of each step run in this call (global batch mean)
+    out_dir: Path
+
+
+class NonFiniteLoss(UserError):
+    """The loss became NaN/Inf; the message names the step and the batch's sample indices."""
+
+
+# --- data -------------------------------------------------------------------------------------
+
+@dataclass
+class Prepared:
+    """One step's local batch with its anchor targets and negative trajectories."""
+
+    step: int
+    batch: Batch
+    targets: tuple[torch.Tensor, ...]  # () for the baselines
+    negatives: Negatives | None  # None for the baselines
+
+
+class _Indexed(torch.utils.data.Dataset):
+    """``(step, i)`` -> ``(step, i, sample)``."""
+
+    def __init__(self, ds: SampleDataset) -> None:
+        self.ds = ds
+
+    def __len__(self) -> int:
+        return len(self.ds)
+
+    def __getitem__(self, key: tuple[int, int]):
+        step, i = key
+        return step, i, self.ds[i]
+
+
+def negative_seed(seed: int, step: int, index: int) -> int:
+    """The seed of sample ``index``'s negatives at ``step`` (-1: validation)."""
+    return int(np.random.SeedSequence([seed, step + 1, index]).generate_state(1)[0])
+
+
+class PrepareBatch:
+    """collate + anchor targets + negatives (runs in DataLoader workers)."""
+
+    def __init__(self, preset: Preset, cfg: TrainConfig, violation_fn: ViolationFn | None) -> None:
+        self.preset, self.cfg, self.violation_fn = preset, cfg, violation_fn
+        self.anchors = make_anchors(preset.grid)
+
+    def __call__(self, items: list) -> Prepared:
+        step = items[0][0]
+        batch = collate([(i, s) for _, i, s in items])
+        if self.cfg.model != "nmp":  # the baselines learn from the demonstration alone
+            return Prepared(step, batch, (), None)
+        boxes, valid = batch.gt_boxes.numpy().astype(np.float64), batch.gt_valid.numpy()
+        pts = batch.gt_points.numpy()
+        tg = [build_targets(self.anchors, boxes[b], valid[b], pts[b], self.cfg.loss.min_points)
+              for b in range(len(batch))]
+        seeds = [negative_seed(self.cfg.seed, step, int(i)) for i in batch.index]
+        neg = sample_negatives(batch, self.preset.time, self.cfg.loss, seeds, self.violation_fn)
+        return Prepared(step, batch, stack_targets(tg, torch.device("cpu")), neg)
+
+
+class StepBatches(torch.utils.data.Sampler):
+    """Yields, for each step from ``start``, this rank's slice of the global batch."""
+
+    def __init__(self, n: int, cfg: TrainConfig, start: int, stop: int, rank: int, world: int) -> None:
+        self.n, self.cfg, self.start, self.stop = n, cfg, start, stop
+        self.rank, self.world = rank, world
+        self.local = cfg.batch_size // world
+
+    def global_indices(self, step: int) -> np.ndarray:
+        b = self.cfg.batch_size
+        first = step * b
+        out = []
+        while len(out) < b:
+            epoch, off = divmod(first + len(out), self.n)
+            perm = np.random.default_rng([self.cfg.seed, epoch]).permutation(self.n)
+            out.extend(perm[off:off + b - len(out)].tolist())
+        return np.asarray(out)
+
+    def __iter__(self):
+        for step in range(self.start, self.stop):
+            g = self.global_indices(step)
+            yield [(step, int(i)) for i in g[self.rank * self.local:(self.rank + 1) * self.local]]
+
+    def __len__(self) -> int:
+        return max(0, self.stop - self.start)
+
+
+# --- training ---------------------------------------------------------------------------------
+
+def _lr_lambda(cfg: TrainConfig):
+    def f(step: int) -> float:
+        if step < cfg.warmup_steps:
+            return (step + 1) / cfg.warmup_steps
+        p = (step - cfg.warmup_steps) / max(1, cfg.steps - cfg.warmup_steps)
+        return cfg.min_lr_ratio + (1 - cfg.min_lr_ratio) * 0.5 * (1 + math.cos(math.pi * min(1.0, p)))
+    return f
+
+
+def _dist_setup() -> tuple[int, int, torch.device]:
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    cuda = torch.cuda.is_available()
+    if world > 1 and not dist.is_initialized():
+        dist.init_process_group("nccl" if cuda else "gloo")
+    rank = dist.get_rank() if dist.is_initialized() else 0
+    if cuda:
+        local = int(os.environ.get("LOCAL_RANK", "0"))
+        torch.cuda.set_device(local)
+        return rank, world, torch.device("cuda", local)
+    return rank, world, torch.device("cpu")
+
+
+def _mean_over_ranks(x: torch.Tensor, world: int) -> torch.Tensor:
+    if world > 1:
+        x = x.clone()
+        dist.all_reduce(x)
+        x /= world
+    return x
+
+
+def _step_losses(model, prep: Prepared, preset: Preset, cfg: TrainConfig, device,
+                 map_channels: int) -> Losses:
+    batch = prep.batch.to(device)
+    x = select_channels(batch.inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
+    if cfg.model != "nmp":
+        return _baseline_losses(model, cfg.model, x, batch)
+    out = model(x)
+    targets = None if cfg.planning_only else tuple(t.to(device) for t in prep.targets)
+    neg = None if cfg.detection_only else prep.negatives
+    return total_loss(out, batch, targets, neg, preset.grid, cfg.loss)
+
+
+def _baseline_losses(model, kind: str, x: torch.Tensor, batch: Batch) -> Losses:
+    """The imitation loss of a baseline, in the :class:`Losses` slots (as ``planning``)."""
+    pred = predict_positions(model, kind, x, batch.ego_past)
+    il = imitation_loss(pred, batch.demo).mean()
+    zero = il * 0.0
+    return Losses(total=il, perception=zero, cls=zero, reg=zero, planning=il)
+
+
+def _val_batches(ds: SampleDataset, cfg: TrainConfig):
+    """The validation batches: ``val_batches x batch_size`` indices spread evenly over the whole
+    split (its first samples would all come from one episode), in runs of ``batch_size``."""
+    b = max(1, cfg.batch_size)
+    n = min(len(ds), cfg.val_batches * b)
+    if n == 0:
+        return
+    idx = np.unique(np.round(np.linspace(0, len(ds) - 1, n)).astype(np.int64)).tolist()
+    for k in range(0, len(idx), b):
+        yield idx[k:k + b]
+
+
+def _validate_baseline(model, ds: SampleDataset, preset: Preset, cfg: TrainConfig, device,
+                       map_channels: int) -> dict[str, float]:
+    """Imitation loss and the L2 to the demonstration at the horizon [m] of a baseline."""
+    model.eval()
+    sums = {"total": 0.0, "planning": 0.0, "plan_l2_end": 0.0}
+    count = 0
+    with torch.no_grad():
+        for idx in _val_batches(ds, cfg):
+            batch = collate([(i, ds[i]) for i in idx]).to(device)
+            x = select_channels(batch.inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
+            pred = predict_positions(model, cfg.model, x, batch.ego_past)
+            il = float(imitation_loss(pred, batch.demo).mean())
+            end = float(torch.linalg.vector_norm(pred[:, -1] - batch.demo[:, -1], dim=-1).mean())
+            for key, v in (("total", il), ("planning", il), ("plan_l2_end", end)):
+                sums[key] += v
+            count += 1
+    train_mode(model, cfg)
+    return {key: v / max(1, count) for key, v in sums.items()}
+
+
+def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: TrainConfig, device,
+             map_channels: int, violation_fn: ViolationFn | None = None) -> dict[str, float]:
+    """Mean losses over ``val_batches`` batches, the plan's L2 to the demonstration at the
+    horizon [m] and the recall of vehicle anchors at p > 0.5 (baselines: imitation loss and L2)."""
+    if cfg.model != "nmp":
+        return _validate_baseline(model, ds, preset, cfg, device, map_channels)
+    prep_fn = PrepareBatch(preset, cfg, violation_fn)
+    model.eval()
+    sums: dict[str, float] = {}
+    count = hits = positives = 0
+    with torch.no_grad():
+        for idx in _val_batches(ds, cfg):
+            prep = prep_fn([(-1, i, ds[i]) for i in idx])
+            batch = prep.batch.to(device)
+            x = select_channels(batch.inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
+            out = model(x)
+            ls = total_loss(out, batch, tuple(t.to(device) for t in prep.targets),
+                            prep.negatives, preset.grid, cfg.loss)
+            label = prep.targets[0].to(device)
+            p = torch.sigmoid(flatten_logits(out))
+            pos = label == 1
+            hits += int((p[pos] > 0.5).sum())
+            positives += int(pos.sum())
+            l2 = []
+            for j in range(len(batch)):
+                pl = plan(out.cost[j].float().cpu(), float(batch.init_speed[j]),
+                          float(batch.init_curvature[j]), preset.grid, preset.time,
+                          cfg.plan_samples, seed=negative_seed(cfg.seed, -1, int(batch.index[j])))
+                l2.append(float(np.linalg.norm(pl.xy[-1] - batch.demo[j, -1].cpu().numpy())))
+            vals = {"total": float(ls.total), "perception": float(ls.perception),
+                    "cls": float(ls.cls), "reg": float(ls.reg), "planning": float(ls.planning),
+                    "plan_l2_end": float(np.mean(l2))}
+            for key, v in vals.items():
+                sums[key] = sums.get(key, 0.0) + v
+            count += 1
+    train_mode(model, cfg)
+    res = {key: v / max(1, count) for key, v in sums.items()}
+    # over every positive anchor of the validation samples (NaN only when there is none)
+    res["cls_recall"] = hits / positives if positives else float("nan")
+    return res
+
+
+def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDataset | None,
+          out_dir: str | Path, resume: bool = False,
+          violation_fn: ViolationFn | None = None) -> TrainResult:
+    """Train (or, with ``resume``, continue from ``out_dir/last.pt``) up to ``cfg.steps``.
+
+    Under ``torchrun`` every process calls this with the same arguments."""
+    out_dir = Path(out_dir)
+    preset = run_preset(cfg)
+    check_dataset(dataset_train, preset, "dataset_train")
+    if dataset_val is not None:
+        check_dataset(dataset_val, preset, "dataset_val")
+    m = cfg.map_channels or dataset_train.map_channels
+    if m != dataset_train.map_channels:
+        raise UserError(f"map_channels: {m} set, the dataset has {dataset_train.map_channels}")
+    last = out_dir / "last.pt"
+    ck = None
+    if resume:
+        ck = read_checkpoint(last)
+        if ck["train_cfg"]["preset"] != cfg.preset or Preset.from_dict(ck["preset"]) != get_preset(cfg.preset):
+            raise UserError(f"checkpoint: {last} is of preset {ck['preset']['name']!r}, "
+                            f"this run is {cfg.preset!r}")
+        if ck.get("model_kind", "nmp") != cfg.model:
+            raise UserError(f"checkpoint: {last} is a {ck.get('model_kind', 'nmp')!r} run, this "
+                            f"run trains {cfg.model!r}")
+        if ck["in_channels"] != in_channels(preset, m):
+            raise UserError(f"checkpoint: {last} has {ck['in_channels']} input channels, this run "
+                            f"{in_channels(preset, m)} (input_sweeps / map_channels differ)")
+        if ck["train_cfg"].get("trainable", "all") != cfg.trainable:
+            raise UserError(f"checkpoint: {last} trained {ck['train_cfg'].get('trainable', 'all')!r}, this "
+                            f"run {cfg.trainable!r} (pass the same --set trainable=... to resume)")
+    elif last.exists():
+        raise UserError(f"out: {out_dir} already holds a run (last.pt); pass --resume or another --out")
+
+    rank, world, device = _dist_setup()
+    if cfg.batch_size % world:
+        raise UserError(f"batch_size: {cfg.batch_size} is not divisible by {world} processes")
+    torch.manual_seed(cfg.seed)
+    model = build_model(cfg, preset, in_channels(preset, m)).to(device)
+    apply_trainable(model, cfg)
+    opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=cfg.lr,
+                            weight_decay=cfg.weight_decay)
+    sched = torch.optim.lr_scheduler.LambdaLR(opt, _lr_lambda(cfg))
+    start = 0
+    if ck is None and cfg.init_from:
+        init = read_checkpoint(Path(cfg.init_from))
+        base = get_preset(cfg.preset)
+        if cfg.model == "nmp" and init.get("model_kind", "nmp") == "nmp" \
+                and init["in_channels"] == in_channels(base, m) != in_channels(preset, m):
+            # the "5 sweeps" ablation from a full-input NMP: block 1 keeps the filters of the
+            # sweeps it still sees (the newest) and of the map
+            w = select_channels(init["model"]["block1.0.weight"], preset.grid.Z, preset.time.num_sweeps, m)
+            sliced = {"block1.0.weight": w}
+            if "input_norm.scale" in init["model"]:
+                sc = init["model"]["input_norm.scale"][None, :, None, None]
+                sliced["input_norm.scale"] = select_channels(sc, preset.grid.Z, preset.time.num_sweeps, m)[0, :, 0, 0]
+            init = dict(init, model={**init["model"], **sliced}, in_channels=in_channels(preset, m))
+        if init.get("model_kind", "nmp") != cfg.model or init["train_cfg"]["preset"] != cfg.preset \
+                or init["in_channels"] != in_channels(preset, m):
+            raise UserError(f"init_from: {cfg.init_from} is a {init.get('model_kind', 'nmp')!r} "
+                            f"{init['train_cfg']['preset']!r} model with {init['in_channels']} input "
+                            f"channels; this run is {cfg.model!r} {cfg.preset!r} with "
+                            f"{in_channels(preset, m)}")
+        model.load_state_dict(rescaled_init({k: v.float() for k, v in init["model"].items()}, model))
+    if ck is not None:
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optimizer"])
+        sched.load_state_dict(ck["scheduler"])
+        torch.set_rng_state(ck["rng"]["torch"])
+        start = int(ck["step"])
+    if rank == 0:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    ddp = model
+    if world > 1:
+        ddp = torch.nn.parallel.DistributedDataParallel(
+            model, device_ids=[device.index] if device.type == "cuda" else None)
+
+    loader = torch.utils.data.DataLoader(
+        _Indexed(dataset_train),
+        batch_sampler=StepBatches(len(dataset_train), cfg, start, cfg.steps, rank, world),
+        collate_fn=PrepareBatch(preset, cfg, violation_fn), num_workers=cfg.num_workers)
+    writer = None
+    if rank == 0 and cfg.tensorboard:
+        from torch.utils.tensorboard import SummaryWriter
+        writer = SummaryWriter(str(out_dir / "tb"))
+    bar = None
+    if rank == 0 and cfg.progress:
+        from tqdm import tqdm
+        bar = tqdm(total=cfg.steps, initial=start, desc="train", dynamic_ncols=True)
+    history: list[float] = []
+    step = start
+    train_mode(model, cfg)
+    try:
+        for prep in loader:
+            ls = _step_losses(ddp, prep, preset, cfg, device, m)
+            finite = torch.tensor([float(torch.isfinite(ls.total))], device=device)
+            if world > 1:
+                dist.all_reduce(finite, op=dist.ReduceOp.MIN)
+            if finite.item() < 1:
+                if rank == 0:
+                    save_checkpoint(out_dir, step, model, opt, sched, cfg, m, numbered=False)
+                raise NonFiniteLoss(f"non-finite loss at step {step} (batch of samples "
+                                    f"{prep.batch.index.tolist()} on rank {rank}); the last good "
+                                    f"state is in {last}")
+            opt.zero_grad(set_to_none=True)
+            ls.total.backward()
+            gnorm = torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
+            opt.step()
+            sched.step()
+            step += 1
+            logged = _mean_over_ranks(torch.stack([ls.total, ls.cls, ls.reg, ls.planning]).detach(),
+                                      world).tolist()
+            history.append(logged[0])
+            if rank == 0:
+                rec = {"step": step, "total": logged[0], "cls": logged[1], "reg": logged[2],
+                       "planning": logged[3], "grad_norm": float(gnorm), "lr": sched.get_last_lr()[0]}
+                with open(out_dir / "losses.jsonl", "a") as f:
+                    f.write(json.dumps(rec) + "\n")
+                if writer is not None:
+                    for key in ("total", "cls", "reg", "planning", "grad_norm", "lr"):
+                        writer.add_scalar(f"train/{key}", rec[key], step)
+                if bar is not None:
+                    bar.update(1)
+                    bar.set_postfix(loss=f"{logged[0]:.3f}")
+            if cfg.val_every and step % cfg.val_every == 0 and dataset_val is not None and rank == 0:
+                vals = validate(model, dataset_val, preset, cfg, device, m, violation_fn)
+                with open(out_dir / "val.jsonl", "a") as f:
+                    f.write(json.dumps({"step": step, **vals}) + "\n")
+                if writer is not None:
+                    for key, v in vals.items():
+                        writer.add_scalar(f"val/{key}", v, step)
+            if rank == 0 and cfg.ckpt_every and step % cfg.ckpt_every == 0:
+                save_checkpoint(out_dir, step, model, opt, sched, cfg, m, numbered=True)
+        if rank == 0 and not (cfg.ckpt_every and step % cfg.ckpt_every == 0 and step > start):
+            save_checkpoint(out_dir, step, model, opt, sched, cfg, m, numbered=False)
+    finally:
+        if bar is not None:
+            bar.close()
+        if writer is not None:
+            writer.close()
+        if world > 1 and dist.is_initialized():
+            dist.barrier()
+    return TrainResult(step=step, losses=history, out_dir=out_dir)
+
+
+# --- command line -----------------------------------------------------------------------------
+
+def synthetic_count(spec: str, minimum: int) -> int:
+    """N of a ``--data synthetic:N`` spec; a UserError naming the spec when it is not >= ``minimum``."""
+    try:
+        n = int(spec.split(":", 1)[1])
+    except ValueError:
+        raise UserError(f"--data: expected synthetic:N, got {spec!r}") from None
+    if n < minimum:
+        raise UserError(f"--data: synthetic:N needs N >= {minimum}, got {n}")
+    return n
+
+
+def load_dataset(spec: str, preset: Preset, seed: int) -> tuple[SampleDataset, SampleDataset]:
+    """``synthetic:N`` -> (train, val) synthetic datasets; a directory -> its ``train`` and
+    ``val`` splits (:func:`nmp_sumo.dataset.open_dataset`, which checks the preset's grid)."""
+    if spec.startswith("synthetic:"):
+        n = synthetic_count(spec, minimum=1)
+        return (SyntheticDataset(preset, n, seed=seed),
+                SyntheticDataset(preset, max(2, n // 8), seed=seed + 1))
+    if not Path(spec).is_dir():
+        raise UserError(f"--data: {spec!r} is neither a dataset directory nor synthetic:N")
+    return open_dataset(spec, "train", preset), open_dataset(spec, "val", preset)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="nmp-sumo train", description=__doc__.splitlines()[0])
+    p.add_argument("--data", required=True, help="dataset directory, or synthetic:N")
+    p.add_argument("--preset", default="cpu")
+    p.add_argument("--model", default="nmp", choices=MODELS,
+                   help="nmp (default) or a learned baseline of paper section 4.1")
+    p.add_argument("--out", required=True, help="run directory (checkpoints, logs)")
+    p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+    p.add_argument("--steps", type=int, default=None, help="total optimizer steps")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    args = p.parse_args(argv)
+    try:
+        cfg = TrainConfig(preset=args.preset, model=args.model)
+    except ValueError as e:
+        raise UserError(str(e)) from None
+    cfg = apply_overrides(cfg, args.overrides + ([f"steps={args.steps}"] if args.steps else []))
+    ds_train, ds_val = load_dataset(args.data, get_preset(cfg.preset), cfg.seed)
+    violation_fn = None if args.data.startswith("synthetic:") else rule_violations
+    res = train(cfg, ds_train, ds_val, args.out, resume=args.resume, violation_fn=violation_fn)
+    if int(os.environ.get("RANK", "0")) == 0:
+        print(f"trained to step {res.step}; checkpoints in {res.out_dir}")
+    if dist.is_initialized():
+        dist.destroy_process_group()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
