@@ -11,7 +11,10 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import pickle
+import re
 import shutil
+import warnings
 from pathlib import Path
 
 import torch
@@ -128,19 +131,52 @@ def export_checkpoint(src: str | Path, dst: str | Path, half: bool = True,
 
 def checkpoint_kind(path: str | Path) -> str:
     """Which model a checkpoint holds (``nmp``, ``ego-motion``, ``il``), without building it."""
-    ck = read_checkpoint(Path(path))
-    if not isinstance(ck, dict) or "train_cfg" not in ck:
-        raise UserError(f"checkpoint: {path} is not an nmp-sumo checkpoint")
-    return str(ck.get("model_kind", "nmp"))
+    return str(read_checkpoint(Path(path)).get("model_kind", "nmp"))
+
+
+# what every checkpoint holds; a training checkpoint adds optimizer, scheduler and rng
+REQUIRED_KEYS = ("preset", "train_cfg", "step", "map_channels", "in_channels", "model")
 
 
 def read_checkpoint(path: Path) -> dict:
+    """The checkpoint dict at ``path``, unpickled with ``weights_only=True``: a file whose pickle
+    names any other global (``os.system``, a class) is refused before anything in it runs.
+
+    Raises :class:`UserError` (one line naming the file) when the file is missing, unreadable,
+    refused, or lacks a key of :data:`REQUIRED_KEYS`."""
+    path = Path(path)
     try:
-        return torch.load(path, map_location="cpu", weights_only=False)
+        with warnings.catch_warnings():  # "pickle protocol 4" of a foreign file: the error says it
+            warnings.simplefilter("ignore", UserWarning)
+            ck = torch.load(path, map_location="cpu", weights_only=True)
     except FileNotFoundError:
         raise UserError(f"checkpoint: {path} does not exist") from None
+    except IsADirectoryError:
+        raise UserError(f"checkpoint: {path} is a folder, not a checkpoint file") from None
+    except pickle.UnpicklingError as e:
+        text = " ".join(str(e).split()).split(" Check the documentation")[0]
+        if "GLOBAL" not in text and "Can only" not in text:  # not a pickle: garbage, a foreign file
+            raise UserError(f"checkpoint: {path} is not a readable checkpoint "
+                            f"({text[text.rfind('error:') + 7:][:80] if 'error:' in text else text[:80]})") from None
+        m = re.search(r"GLOBAL (\S+?)(?: whose| was|\s|$)", text)
+        what = f" (it names {m.group(1)})" if m else ""
+        raise UserError(f"checkpoint: {path} refused: it holds more than tensors, numbers, strings, "
+                        f"lists and dicts{what}, and loading it could run code; nmp-sumo loads only "
+                        f"checkpoints written by 'nmp-sumo train' or its export") from None
     except Exception as e:  # a truncated or foreign file
         raise UserError(f"checkpoint: {path} is not a readable checkpoint ({' '.join(str(e).split())[:120]})") from None
+    if not isinstance(ck, dict):
+        raise UserError(f"checkpoint: {path} holds a {type(ck).__name__}, not an nmp-sumo checkpoint "
+                        f"(a dict with {', '.join(REQUIRED_KEYS)})")
+    missing = [k for k in REQUIRED_KEYS if k not in ck]
+    if missing:
+        hint = " (it looks like a bare state_dict)" if all(isinstance(v, torch.Tensor) for v in ck.values()) else ""
+        raise UserError(f"checkpoint: {path} lacks the key{'s' if len(missing) > 1 else ''} "
+                        f"{', '.join(repr(k) for k in missing)}{hint}; not an nmp-sumo checkpoint")
+    for key, kind in (("train_cfg", dict), ("preset", dict), ("model", dict)):
+        if not isinstance(ck[key], kind):
+            raise UserError(f"checkpoint: {path}: {key!r} is a {type(ck[key]).__name__}, expected a dict")
+    return ck
 
 
 def rescaled_init(state: dict, model: torch.nn.Module) -> dict:
@@ -165,15 +201,25 @@ def load_checkpoint(path: str | Path) -> tuple[torch.nn.Module, Preset, TrainCon
     The model is the one ``cfg.model`` names (:class:`NMP`, :class:`EgoMotionMLP` or
     :class:`ILPlanner`); the preset is the run's (its ``num_sweeps`` is the run's input sweeps)."""
     ck = read_checkpoint(Path(path))
-    cfg = TrainConfig.from_dict(ck["train_cfg"])
-    stored = Preset.from_dict(ck["preset"])
+    try:
+        cfg = TrainConfig.from_dict(ck["train_cfg"])
+        stored = Preset.from_dict(ck["preset"])
+    except (KeyError, TypeError, ValueError) as e:
+        raise UserError(f"checkpoint: {path}: its train_cfg or preset does not fit this version "
+                        f"({type(e).__name__}: {' '.join(str(e).split())[:120]})") from None
     if stored != get_preset(cfg.preset):
         raise UserError(f"checkpoint: {path} was written with a preset {stored.name!r} that "
                         f"differs from this version's {cfg.preset!r}")
     preset = run_preset(cfg)
     model = build_model(cfg, preset, ck["in_channels"])
+    if not all(isinstance(v, torch.Tensor) for v in ck["model"].values()):
+        raise UserError(f"checkpoint: {path}: 'model' is not a state dict of tensors")
     state = {k: (v.float() if v.is_floating_point() else v) for k, v in ck["model"].items()}
-    model.load_state_dict(legacy_input_norm(state, model))
+    try:
+        model.load_state_dict(legacy_input_norm(state, model))
+    except (KeyError, RuntimeError) as e:  # missing / unexpected keys, wrong shapes
+        raise UserError(f"checkpoint: {path}: its weights do not fit a {cfg.model!r} model of preset "
+                        f"{cfg.preset!r} ({' '.join(str(e).split())[:160]})") from None
     model.eval()
     return model, preset, cfg, int(ck["step"])
 
