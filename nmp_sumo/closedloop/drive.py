@@ -9,20 +9,27 @@ Seeds ``S, S+1, ..., S+N-1`` per suite.  ``--suite all`` is every shipped suite
 suite; ``--net FILE`` is the suite named after the net file (random demand unless ``--routes``,
 a random ego route per seed).  Outputs in ``--out``: see :mod:`nmp_sumo.closedloop.suites`;
 ``--video`` also writes ``videos/<planner>_<suite>_<seed>.mp4`` of each suite's first episode.
+
+Exit code 0 when every episode succeeded; 3 when some failed (one line ``error: F of N episodes
+failed; see DIR/episodes`` on stderr, the summary and tables still written); 2 for a user's
+mistake.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_guard, check_planner
-from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_reference, default_workers,
-                                       load_episodes, partial_path, resume_partial, run_local, run_ray,
-                                       write_outputs)
+from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_reference, check_outputs,
+                                       default_workers, load_episodes, partial_path, resume_partial,
+                                       run_local, run_ray, write_outputs)
 from nmp_sumo.errors import ArgumentParser as _Parser, UserError
+from nmp_sumo.jsonio import dumps as json_dumps
+
+# exit code when the run finished but some episode failed (its summary and tables are written)
+EXIT_EPISODES_FAILED = 3
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -98,6 +105,9 @@ def _main(a: argparse.Namespace) -> int:
     seeds = [a.seed + k for k in range(a.episodes)]
     jobs = [Job(a.planner, a.checkpoint, name, s, net, a.routes, a.steps, a.commitment, guard)
             for name, net in suites for s in seeds]
+    # an unreadable summary or episode file fails now, not after the episodes have run
+    planners = {a.planner} | ({"sumo"} if not a.no_reference else set())
+    check_outputs(out, [(p, name) for p in sorted(planners) for name, _ in suites])
     reused: list[dict] = []  # SUMO-driver episodes of an earlier run in --out (same seed and steps)
     ref_jobs: list[Job] = []
     if a.planner != "sumo" and not a.no_reference:
@@ -152,12 +162,14 @@ def _main(a: argparse.Namespace) -> int:
             print(f"video: {path}", file=sys.stderr)
     mine_summary = {a.planner: summary.get(a.planner, {})}
     if a.json:
-        print(json.dumps(mine_summary, sort_keys=True))
+        print(json_dumps(mine_summary, sort_keys=True))
     else:
         print((out / "results.md").read_text())
-    failed = sum(1 for r in mine if r.get("status") != "ok")
+    ran = mine + (ref if ref is not mine else [])
+    failed = sum(1 for r in ran if r.get("status") != "ok")
     if failed:
-        print(f"{failed} of {len(mine)} episodes failed (reasons in {out / 'episodes'})", file=sys.stderr)
+        print(f"error: {failed} of {len(ran)} episodes failed; see {out / 'episodes'}", file=sys.stderr)
+        return EXIT_EPISODES_FAILED
     return 0
 
 

@@ -30,6 +30,9 @@ from multiprocessing.connection import wait
 from pathlib import Path
 from typing import Callable
 
+from nmp_sumo.errors import UserError
+from nmp_sumo.jsonio import dumps as json_dumps
+from nmp_sumo.parallel import die_with_parent, init_ray
 from nmp_sumo.sim.log import atomic_write_bytes
 
 SUITES = ("traffic_light", "unprotected_left", "priority_yield", "car_following", "town")
@@ -118,7 +121,8 @@ def _run_job(job: Job) -> dict:
 
 # --- running many -------------------------------------------------------------------------------
 
-def _child(job: Job, conn) -> None:
+def _child(job: Job, conn, parent_pid: int) -> None:
+    die_with_parent(parent_pid)  # a SIGKILLed drive leaves no episode running on
     conn.send(run_job(job))
     conn.close()
 
@@ -136,7 +140,7 @@ def run_local(jobs: list[Job], workers: int, progress: Callable[[dict], None] | 
         while pending and len(running) < max(1, workers):
             i, job = pending.pop()
             r, w = ctx.Pipe(duplex=False)
-            p = ctx.Process(target=_child, args=(job, w), daemon=True)
+            p = ctx.Process(target=_child, args=(job, w, os.getpid()), daemon=True)
             p.start()
             w.close()
             running[r] = (i, p)
@@ -158,10 +162,9 @@ def run_local(jobs: list[Job], workers: int, progress: Callable[[dict], None] | 
 
 
 def run_ray(jobs: list[Job], address: str, progress: Callable[[dict], None] | None = None) -> list[dict]:
-    """Run ``jobs`` as Ray tasks on the cluster at ``address`` (one CPU each, no retries)."""
-    import ray
-
-    ray.init(address=address, ignore_reinit_error=True, log_to_driver=False)
+    """Run ``jobs`` as Ray tasks on the cluster at ``address`` (one CPU each, no retries);
+    ``local`` starts a cluster on this machine that listens on loopback only."""
+    ray = init_ray(address)
     task = ray.remote(num_cpus=1, max_retries=0)(run_job)
     refs = [task.remote(j) for j in jobs]
     out = []
@@ -227,14 +230,31 @@ def _nan(v) -> bool:
     return isinstance(v, float) and math.isnan(v)
 
 
+def read_summary(path: Path) -> dict:
+    """What ``summary.json`` at ``path`` holds (``{}`` when there is none).
+
+    Raises :class:`UserError` when it is unreadable: it holds other planners' results, which a
+    rewrite would lose."""
+    path = Path(path)
+    if not path.exists():
+        return {}
+    try:
+        old = json.loads(path.read_text())
+    except (OSError, ValueError) as e:
+        where = f" at line {e.lineno}" if isinstance(e, json.JSONDecodeError) else ""
+        raise UserError(f"{path}: unreadable summary{where} ({type(e).__name__}); it holds the other "
+                        f"planners' results, so nothing was written: repair it, or move it away to "
+                        f"start a new summary, then run again") from None
+    if not isinstance(old, dict) or not all(isinstance(v, dict) for v in old.values()):
+        raise UserError(f"{path}: not a summary ({{planner: {{suite: row}}}}); nothing was written: "
+                        f"repair it, or move it away to start a new summary, then run again")
+    return old
+
+
 def merge_summary(path: Path, new: dict) -> dict:
-    """``new`` over what ``path`` holds (other planners' rows are kept)."""
-    old = {}
-    if path.is_file():
-        try:
-            old = json.loads(path.read_text())
-        except (OSError, ValueError):
-            old = {}
+    """``new`` over what ``path`` holds (other planners' rows are kept); an unreadable file is a
+    :class:`UserError`, never replaced."""
+    old = read_summary(path)
     for planner, suites in new.items():
         old.setdefault(planner, {}).update(suites)
     return old
@@ -279,22 +299,37 @@ def partial_path(out_dir: Path, planner: str, suite: str) -> Path:
 
 
 def _episode_line(r: dict) -> str:
-    """One episode as the line stored in ``episodes/`` (tracebacks stay out of the files)."""
-    return json.dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n"
+    """One episode as the line stored in ``episodes/`` (tracebacks stay out of the files; NaN
+    and inf are ``null``)."""
+    return json_dumps({k: v for k, v in r.items() if k != "traceback"}, sort_keys=True) + "\n"
 
 
-def _read_episode_lines(path: Path) -> list[dict]:
-    """The episode lines of ``path`` (none when it does not exist); a line cut short by an
-    interruption, or not an episode, is skipped."""
+def _read_episode_lines(path: Path, strict: bool = True) -> list[dict]:
+    """The episode lines of ``path`` (none when it does not exist).
+
+    ``strict``: a line that is not an episode is a :class:`UserError` naming the file and the
+    line (a rewrite would drop it); else it is skipped (a partial file's last line cut short by
+    an interruption: that episode runs again)."""
     out: list[dict] = []
-    if path.is_file():
-        for line in path.read_text().splitlines():
-            try:
-                r = json.loads(line)
-                int(r["seed"])
-            except (ValueError, KeyError, TypeError):
+    if not path.exists():
+        return out
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as e:
+        raise UserError(f"{path}: unreadable episode file ({type(e).__name__}); move it away, then "
+                        f"run again") from None
+    for n, line in enumerate(text.splitlines(), 1):
+        try:
+            r = json.loads(line)  # a NaN token is read too, and written back as null
+            int(r["seed"])
+            r["planner"], r["suite"]  # noqa: B018 - an episode line names both
+        except (ValueError, KeyError, TypeError) as e:
+            if not strict:
                 continue
-            out.append(r)
+            raise UserError(f"{path} line {n}: not an episode line ({type(e).__name__}: "
+                            f"{' '.join(str(e).split())[:60]}); nothing was written: repair or delete "
+                            f"that line (its episode then runs again), then run again") from None
+        out.append(r)
     return out
 
 
@@ -316,15 +351,27 @@ def resume_partial(out_dir: Path, jobs: list[Job]) -> dict[int, dict]:
         if key not in stored:
             stored[key] = {(int(r["seed"]), r.get("steps"), r.get("checkpoint"), r.get("commitment"),
                             r.get("guard")): r
-                           for r in _read_episode_lines(partial_path(out_dir, *key))}
+                           for r in _read_episode_lines(partial_path(out_dir, *key), strict=False)}
         r = stored[key].get((job.seed, job.steps, job.checkpoint, job.commitment, job.guard))
         if r is not None and r.get("status") == "ok":
             done[k] = r
     return done
 
 
+def check_outputs(out_dir: Path, keys: list[tuple[str, str]]) -> None:
+    """Fail (:class:`UserError`) before any episode runs when ``out_dir`` holds a summary or an
+    episode file of ``keys`` ((planner, suite)) that a run would have to rewrite and cannot read."""
+    out_dir = Path(out_dir)
+    read_summary(out_dir / "summary.json")
+    for planner, suite in keys:
+        _read_episode_lines(out_dir / "episodes" / planner / f"{suite}.jsonl")
+
+
 def write_outputs(out_dir: Path, results: list[dict]) -> dict:
-    """Write the episode lines, the merged summary and the tables; returns the summary."""
+    """Write the episode lines, the merged summary and the tables; returns the summary.
+
+    Everything is read and checked before the first write: an unreadable summary or episode file
+    is a :class:`UserError` and leaves ``out_dir`` as it was."""
     out_dir = Path(out_dir)
     by: dict[tuple[str, str], list[dict]] = {}
     for r in results:
@@ -340,11 +387,12 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
                     if s not in seeds and r.get("steps") in steps]
             by[(planner, suite)] = rs = rs + kept
             results = results + kept
+    check_outputs(out_dir, list(by))
+    summary = merge_summary(out_dir / "summary.json", aggregate(results))
     for (planner, suite), rs in by.items():
         text = "".join(_episode_line(r) for r in sorted(rs, key=lambda r: r["seed"]))
         _write_text(out_dir / "episodes" / planner / f"{suite}.jsonl", text)
-    summary = merge_summary(out_dir / "summary.json", aggregate(results))
-    _write_text(out_dir / "summary.json", json.dumps(summary, indent=1, sort_keys=True) + "\n")
+    _write_text(out_dir / "summary.json", json_dumps(summary, indent=1, sort_keys=True) + "\n")
     md, table_csv = tables(summary)
     _write_text(out_dir / "results.md", md)
     _write_text(out_dir / "results.csv", table_csv)

@@ -8,7 +8,11 @@ rendered and written as a shard (both atomically), then the parent records the f
 checksums in the manifest.  Locally every job runs in its own process (libsumo allows one
 simulation per process), so a crashed or killed worker fails only its episode; with ``--ray`` each
 episode is a Ray task whose files come back to the driver.  Re-running the same command skips
-finished episodes, redoes failed or partial ones, and changes no byte when everything is done.
+finished episodes, redoes failed or partial ones, and changes no byte when everything is done;
+the workers die with the command, and a re-run after a kill removes what the killed run left.
+
+Exit code 0 when every episode succeeded; 3 when some failed (one line ``error: F of N episodes
+failed; see OUT/manifest.json`` on stderr, the manifest still written); 2 for a user's mistake.
 """
 
 from __future__ import annotations
@@ -17,7 +21,9 @@ import argparse
 import json
 import multiprocessing as mp
 import os
+import re
 import shlex
+import shutil
 import sys
 import tempfile
 import time
@@ -32,6 +38,8 @@ from nmp_sumo.dataset.build import DatasetConfig, resolve_source, run_and_sample
 from nmp_sumo.dataset.store import (FORMAT_VERSION, episode_name, file_record, read_manifest, sha256_file,
                                     write_manifest)
 from nmp_sumo.errors import ArgumentParser, UserError
+from nmp_sumo.jsonio import dumps as json_dumps
+from nmp_sumo.parallel import die_with_parent, init_ray
 from nmp_sumo.sensors.lidar.sensor import LidarConfig
 from nmp_sumo.sim.log import atomic_write_bytes
 from nmp_sumo.sim.nets import nets_root
@@ -100,9 +108,10 @@ def run_job(job: Job) -> dict:
     return rec
 
 
-def _worker(job: Job, result_path: str) -> None:
+def _worker(job: Job, result_path: str, parent_pid: int) -> None:
+    die_with_parent(parent_pid)  # a SIGKILLed generate leaves no episode running on
     rec = run_job(job)
-    data = json.dumps(rec, sort_keys=True).encode()
+    data = json_dumps(rec, sort_keys=True).encode()
     atomic_write_bytes(Path(result_path), lambda tmp: Path(tmp).write_bytes(data))
 
 
@@ -166,7 +175,7 @@ def generate(args: argparse.Namespace, command: str) -> dict:
     out = Path(args.out)
     preset = get_preset(args.preset)
     cfg = DatasetConfig(duration=args.duration, stride=args.stride, egos=args.egos)
-    header = json.loads(json.dumps(_manifest_header(args, preset.name, cfg, lidar_for_preset(preset), command)))
+    header = json.loads(json_dumps(_manifest_header(args, preset.name, cfg, lidar_for_preset(preset), command)))
     manifest = {**header, "episodes": {}}
     if (out / "manifest.json").is_file():
         old = read_manifest(out)
@@ -176,8 +185,7 @@ def generate(args: argparse.Namespace, command: str) -> dict:
                                 f"--out, or the original command: {old.get('command')}")
         manifest["episodes"] = dict(old.get("episodes", {}))
     out.mkdir(parents=True, exist_ok=True)
-    for tmp in (out / "episodes").glob(".*.tmp") if (out / "episodes").is_dir() else []:
-        tmp.unlink(missing_ok=True)  # leftovers of a killed run
+    remove_leftovers(out)
     jobs = []
     for i in range(args.episodes):
         name = episode_name(i)
@@ -207,9 +215,35 @@ def generate(args: argparse.Namespace, command: str) -> dict:
     return manifest
 
 
+_RESULTS = re.compile(r"\.results-(\d+)-")
+
+
+def remove_leftovers(out: Path) -> None:
+    """Remove what a killed run into ``out`` left: half-written files (``.*.tmp``) and the
+    ``.results-<pid>-*/`` folder of a run whose process is gone (a live run's is kept)."""
+    for d in (out, out / "episodes"):
+        for tmp in d.glob(".*.tmp") if d.is_dir() else []:
+            tmp.unlink(missing_ok=True)
+    for d in out.glob(".results-*"):
+        m = _RESULTS.match(d.name)
+        if m and int(m.group(1)) != os.getpid() and _alive(int(m.group(1))):
+            continue
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
 def _run_local(jobs: list[Job], workers: int, out: Path, record) -> None:
     ctx = mp.get_context("spawn")
-    res_dir = Path(tempfile.mkdtemp(prefix=".results-", dir=out))
+    res_dir = Path(tempfile.mkdtemp(prefix=f".results-{os.getpid()}-", dir=out))
     pending = list(jobs)
     running: dict[int, tuple[Job, mp.Process, Path]] = {}
     try:
@@ -217,7 +251,7 @@ def _run_local(jobs: list[Job], workers: int, out: Path, record) -> None:
             while pending and len(running) < workers:
                 job = pending.pop(0)
                 rp = res_dir / f"{job.index}.json"
-                p = ctx.Process(target=_worker, args=(job, str(rp)), daemon=True)
+                p = ctx.Process(target=_worker, args=(job, str(rp), os.getpid()), daemon=True)
                 p.start()
                 running[job.index] = (job, p, rp)
             time.sleep(0.05)
@@ -237,21 +271,13 @@ def _run_local(jobs: list[Job], workers: int, out: Path, record) -> None:
     finally:
         for job, p, _ in running.values():
             p.kill()
-        for f in res_dir.glob("*"):
-            f.unlink(missing_ok=True)
-        res_dir.rmdir()
+        for job, p, _ in running.values():
+            p.join()
+        shutil.rmtree(res_dir, ignore_errors=True)
 
 
 def _run_ray(jobs: list[Job], address: str, out: Path, record) -> None:
-    try:
-        import ray
-    except ImportError:
-        raise UserError("--ray: Ray is not installed (pip install 'nmp-sumo[ray]')") from None
-    if not ray.is_initialized():
-        if address == "local":
-            ray.init(include_dashboard=False, log_to_driver=False)
-        else:
-            ray.init(address=address, log_to_driver=False)
+    ray = init_ray(address)
     task = ray.remote(num_cpus=1, max_retries=0)(_ray_job)
     refs = {task.remote(j): j for j in jobs}
     while refs:
@@ -308,4 +334,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{len(ok)}/{args.episodes} episodes, {sum(e['samples'] for e in ok)} samples in {args.out}")
     for k, r in failed.items():
         print(f"  episode {k} failed: {r}")
-    return 1 if failed else 0
+    if failed:
+        print(f"error: {len(failed)} of {len(eps)} episodes failed; see {Path(args.out) / 'manifest.json'}",
+              file=sys.stderr)
+        return 3
+    return 0
