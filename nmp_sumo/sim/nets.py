@@ -1,12 +1,15 @@
 """The bundled networks (``sumo_nets/``) and validation of user-given SUMO files.
 
 The catalog ``sumo_nets/catalog.json`` lists each net with its demand, additional files, traffic
-lights and named ego routes.  ``$NMP_SUMO_NETS`` overrides where the folder is.
+lights and named ego routes.  An installed wheel carries the folder as the data package
+``nmp_sumo.sim.nets_data`` (pyproject.toml maps it); a source checkout (editable install) reads
+the top-level ``sumo_nets/``; ``$NMP_SUMO_NETS`` overrides both.
 """
 
 from __future__ import annotations
 
 import gzip
+import importlib.resources
 import json
 import os
 import xml.etree.ElementTree as ET
@@ -16,10 +19,27 @@ from pathlib import Path
 from nmp_sumo.errors import UserError
 
 
+NETS_PACKAGE = "nmp_sumo.sim.nets_data"  # what the wheel installs sumo_nets/ as
+
+
+def _installed_nets() -> Path | None:
+    """The nets installed with the package (a wheel or ``pip install .``), found through
+    importlib.resources; ``None`` in a source checkout, where no such package exists."""
+    try:
+        root = importlib.resources.files(NETS_PACKAGE)
+    except ModuleNotFoundError:
+        return None
+    cat = root.joinpath("catalog.json")  # a namespace package's root is no Path, its files are
+    return Path(str(cat)).parent if isinstance(cat, Path) and cat.is_file() else None
+
+
 def nets_root() -> Path:
-    """Where the bundled ``sumo_nets/`` folder is (``$NMP_SUMO_NETS`` overrides)."""
+    """Where the bundled ``sumo_nets/`` folder is: ``$NMP_SUMO_NETS`` if set, else the installed
+    data package, else ``sumo_nets/`` beside the package in the source tree."""
     env = os.environ.get("NMP_SUMO_NETS")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "sumo_nets"
+    if env:
+        return Path(env)
+    return _installed_nets() or Path(__file__).resolve().parents[2] / "sumo_nets"
 
 
 def nets_dir() -> Path:
