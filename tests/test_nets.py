@@ -39,20 +39,27 @@ def test_net_loads_with_internal_lanes_and_its_files_parse(name):
     # every flow uses the shared vehicle mix
     for rel in entry["routes"]:
         flows = ET.parse(NETS / rel).getroot().findall("flow")
-        assert flows and all(f.get("type") == "mix" for f in flows)
+        assert flows and all(f.get("type") == "nmp_mix" for f in flows)
         assert all(float(f.get("end")) - float(f.get("begin")) >= 3600 for f in flows)
 
 
 def test_vtypes_mix_has_real_sizes_and_an_ego():
     root = ET.parse(NETS / "vtypes.add.xml").getroot()
-    mix = root.find("vTypeDistribution[@id='mix']")
+    mix = root.find("vTypeDistribution[@id='nmp_mix']")
     types = {t.get("id"): t for t in mix.findall("vType")}
-    assert sorted(types) == ["bus", "car", "truck", "van"]
+    assert sorted(types) == ["nmp_bus", "nmp_car", "nmp_truck", "nmp_van"]
     assert sum(float(t.get("probability")) for t in types.values()) == pytest.approx(1.0)
-    assert (float(types["car"].get("length")), float(types["car"].get("width"))) == (4.5, 1.8)
-    assert float(types["bus"].get("length")) == 12.0 and float(types["truck"].get("height")) == 3.5
-    ego = root.find("vType[@id='ego']")
+    assert (float(types["nmp_car"].get("length")), float(types["nmp_car"].get("width"))) == (4.5, 1.8)
+    assert float(types["nmp_bus"].get("length")) == 12.0 and float(types["nmp_truck"].get("height")) == 3.5
+    ego = root.find("vType[@id='nmp_ego']")
     assert ego is not None and float(ego.get("length")) == 4.5
+
+
+def test_every_bundled_type_id_carries_the_prefix_that_cannot_clash():
+    """Regression: a user's routes defining ``bus`` made SUMO refuse the bundled vtypes.add.xml."""
+    root = ET.parse(NETS / "vtypes.add.xml").getroot()
+    ids = [e.get("id") for e in root.iter() if e.tag in ("vType", "vTypeDistribution")]
+    assert len(ids) == 6 and all(i.startswith("nmp_") for i in ids), ids
 
 
 @pytest.mark.parametrize("name", sorted(BY_NAME))
@@ -137,3 +144,13 @@ def test_priority_junction_minor_road_yields():
     # the minor left turn SC->CW has foes (links it must yield to)
     req = {r.get("index"): r for r in root.find("junction[@id='C']").findall("request")}
     assert any("1" in r.get("response") for r in req.values())
+
+
+def test_nets_are_found_in_the_checkout_and_the_env_var_overrides(monkeypatch, tmp_path):
+    from nmp_sumo.sim.nets import _installed_nets, nets_root
+
+    monkeypatch.delenv("NMP_SUMO_NETS", raising=False)
+    assert _installed_nets() is None  # an editable install has no nets_data package
+    assert nets_root() == NETS
+    monkeypatch.setenv("NMP_SUMO_NETS", str(tmp_path))
+    assert nets_root() == tmp_path

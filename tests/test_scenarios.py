@@ -56,7 +56,7 @@ def test_same_seed_same_bytes_other_seed_other_log(tmp_path):
 
 
 def test_user_net_with_random_demand_and_random_route(straight_net, tmp_path):
-    spec = spec_for_net(straight_net, None, seed=5, duration=5.0, depart_time=5.0)
+    spec = spec_for_net(straight_net, None, seed=5, duration=5.0, warmup=5.0)
     res = run_episode(spec, 5, tmp_path / "log.parquet")
     assert res.status == "ok", res.reason
     assert res.ego_route and set(res.ego_route) <= {"E", "W"}
@@ -67,7 +67,7 @@ def test_real_city_nets_run_from_their_sumocfg(city, tmp_path):
     cfg = REAL / city / f"{city}.sumocfg"
     if not cfg.is_file():
         pytest.skip(f"{cfg} not present (shared/real_nets is laid beside the checkout)")
-    spec = spec_for_sumocfg(cfg, seed=2, duration=3.0, depart_time=30.0)
+    spec = spec_for_sumocfg(cfg, seed=2, duration=3.0, warmup=30.0)
     res = run_episode(spec, 2, tmp_path / "log.parquet")
     assert res.status == "ok", res.reason
     log = read_log(res.log)

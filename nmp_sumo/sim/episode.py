@@ -1,5 +1,10 @@
 """Running one episode: warm up the traffic, insert the ego, stage the scenario, step, log.
 
+The warm-up (:func:`warm_up`) runs from the scenario's window begin to the spec's
+``depart_time``, or, when that is None (a user's net or ``.sumocfg``), until the net has filled
+(:class:`~nmp_sumo.sim.window.WarmupConfig`); the episode is cut to end by the window's end.
+The log's metadata and the result's ``window`` say which window and warm-up were used.
+
 :func:`run_episode` never raises for a SUMO failure inside the episode: the episode ends, its
 reason is recorded in the result and in the log's metadata.  User mistakes found while setting
 up (no drivable ego route) are :class:`~nmp_sumo.errors.UserError`.  A ``controller`` callback —
@@ -8,6 +13,7 @@ the closed loop's planner — may command the ego each step.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -19,6 +25,7 @@ from nmp_sumo.sim.log import LogWriter
 from nmp_sumo.sim.scenarios import EpisodeSpec
 from nmp_sumo.sim.session import Session, SimConfig, SimulationError
 from nmp_sumo.sim.state import Collision, WorldState
+from nmp_sumo.sim.window import has_filled
 
 Controller = Callable[[Session, WorldState], None]
 
@@ -52,6 +59,9 @@ class EpisodeResult:
     depart_step: int = -1  # steps after the ego's insertion until it appeared in the state
     # why the episode ended before its duration other than by arriving: '' or LEFT_NETWORK
     terminated: str = ""
+    # the time window used: {'begin': [s], 'end': [s] or None, 'warmup': [s] from begin to the
+    # ego's insertion, 'vehicles_at_depart': vehicles in the net then}
+    window: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
         return {"name": self.name, "seed": self.seed, "status": self.status, "reason": self.reason,
@@ -59,7 +69,7 @@ class EpisodeResult:
                 "route_completion": round(self.route_completion, 4),
                 "ego_collisions": len(self.ego_collisions), "red_light_stops": self.red_light_stops,
                 "red_light_violations": self.red_light_violations, "staged": self.staged,
-                "terminated": self.terminated,
+                "terminated": self.terminated, "window": dict(self.window),
                 "log": str(self.log) if self.log else None}
 
 
@@ -106,6 +116,33 @@ def _stage_cut_in(session: Session, st: WorldState) -> str:
     return f"cut_in: {a.ids[best]} into lane {ego.lane} {best_d:.1f} m ahead"
 
 
+def warm_up(session: Session, spec: EpisodeSpec) -> float:
+    """Step the traffic (unobserved) from the window's begin until the ego departs: until
+    ``spec.depart_time``, or (None) until the net has filled, capped at
+    ``spec.warmup.max_warmup`` and so that ``spec.duration`` still fits before the window's end.
+    Stops early when the demand is exhausted.  Returns the warm-up used [s]."""
+    begin = spec.window.begin
+    dt = session.dt
+    if spec.depart_time is not None:
+        while session.time + 1e-9 < spec.depart_time:
+            session.step(observe=False)
+            if session.min_expected_vehicles() == 0 and session.time > begin + 1.0:
+                break
+        return session.time - begin
+    w = spec.warmup
+    cap = max(0.0, min(w.max_warmup, spec.window.end - begin - spec.duration))
+    per_window = max(1, int(round(w.window / dt)))
+    counts: list[int] = []
+    while session.time + 1e-9 < begin + cap:
+        session.step(observe=False)
+        counts.append(session.running_vehicles())
+        if has_filled(counts, per_window, w.min_growth):
+            break
+        if session.min_expected_vehicles() == 0 and session.time > begin + 1.0:
+            break
+    return session.time - begin
+
+
 def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_mode: str = "human",
                 steps: int | None = None, controller: Controller | None = None,
                 sim_cfg: SimConfig | None = None, on_step: Callable[[WorldState], None] | None = None
@@ -119,10 +156,11 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
         session = Session(spec.inputs, seed, sim_cfg)
         writer.set_tls_links(session.tls_links)
         dt = session.dt
-        while session.time + 1e-9 < spec.depart_time:
-            session.step(observe=False)  # warm-up: nobody reads this traffic yet
-            if session.min_expected_vehicles() == 0 and session.time > 1.0:
-                break
+        warmup = warm_up(session, spec)  # nobody reads this traffic yet
+        end = spec.window.end
+        res.window = {**spec.window.describe(), "warmup": round(warmup, 6),
+                      "vehicles_at_depart": session.running_vehicles()}
+        writer.episode["window"] = dict(res.window)
         route = spec.ego_route
         if route is None:
             route = session.random_route(np.random.default_rng(seed))
@@ -133,6 +171,11 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
         route_len = max(session.route_length(route), 1e-6)
         session.add_ego(route, mode=ego_mode, depart_lane=spec.depart_lane, depart_pos=spec.depart_pos)
         n_steps = steps if steps is not None else int(round(spec.duration / dt))
+        if math.isfinite(end):  # the episode ends by the window's end
+            n_steps = min(n_steps, int((end - session.time) / dt + 1e-6))
+        if n_steps < 1:
+            raise UserError(f"{spec.inputs.sumocfg or spec.inputs.net}: its window ends at {end:g} s, "
+                            f"no time left for the episode after {warmup:g} s of warm-up")
         driven = 0.0
         t_depart = None
         prev_sig = None

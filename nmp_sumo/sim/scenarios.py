@@ -5,6 +5,10 @@ Shipped scenarios live in :data:`SCENARIOS`; any other SUMO net is resolved by
 ``randomTrips.py`` when no routes are given, and a random valid ego route) or
 :func:`spec_for_sumocfg` (``--sumocfg FILE``: the demand, signal programs and vehicle types it
 names, plus a random valid ego route).  Everything is deterministic per seed.
+
+A user's scenario runs in its own time window (:mod:`nmp_sumo.sim.window`): from the
+``.sumocfg``'s begin or the demand's first departure, with the ego departing once the net has
+filled.  The bundled vehicle types are added under ``nmp_`` names beside the user's own.
 """
 
 from __future__ import annotations
@@ -18,7 +22,8 @@ from pathlib import Path
 
 from nmp_sumo.errors import UserError
 from nmp_sumo.sim.nets import check_sumo_file, get_net, nets_root, sumocfg_inputs
-from nmp_sumo.sim.session import SumoInputs
+from nmp_sumo.sim.session import MIX_VTYPE, SumoInputs
+from nmp_sumo.sim.window import TimeWindow, WarmupConfig, routes_window, sumocfg_window
 
 
 @dataclass(frozen=True)
@@ -81,13 +86,26 @@ class EpisodeSpec:
     name: str  # scenario name, or the net / sumocfg file stem
     inputs: SumoInputs
     ego_route: tuple[str, ...] | None  # None: a random valid route (seeded)
-    depart_time: float  # [s] when the ego is inserted (after the warm-up)
+    # [s] when the ego is inserted (simulation time); None: once the net has filled (``warmup``)
+    depart_time: float | None
     duration: float  # [s] simulated after the ego departs
     depart_lane: str = "best"
     depart_pos: str = "base"
     signal: str = ""
     cut_in_after: float | None = None
     success: Success = field(default_factory=Success)
+    window: TimeWindow = field(default_factory=TimeWindow)  # SUMO starts at window.begin
+    warmup: WarmupConfig = field(default_factory=WarmupConfig)  # used when depart_time is None
+
+    def __post_init__(self) -> None:
+        if self.inputs.begin != self.window.begin:
+            raise ValueError(f"inputs: begin {self.inputs.begin} s differs from the window's "
+                             f"{self.window.begin} s")
+        if self.depart_time is not None and not self.window.begin <= self.depart_time < self.window.end:
+            raise ValueError(f"depart_time: must lie in the window [{self.window.begin}, "
+                             f"{self.window.end}) [s], got {self.depart_time}")
+        if not self.duration > 0:
+            raise ValueError(f"duration: must be > 0 [s], got {self.duration}")
 
     def describe(self) -> dict:
         return {"name": self.name, "net": str(self.inputs.net or ""),
@@ -95,7 +113,7 @@ class EpisodeSpec:
                 "routes": [str(p) for p in self.inputs.routes],
                 "ego_route": list(self.ego_route) if self.ego_route else None,
                 "depart_time": self.depart_time, "duration": self.duration, "signal": self.signal,
-                "cut_in_after": self.cut_in_after}
+                "cut_in_after": self.cut_in_after, **self.window.describe()}
 
 
 def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
@@ -107,9 +125,11 @@ def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
     if not routes:
         raise UserError(f"scenario {name}: net {sc.net} has none of the ego routes {list(sc.ego_routes)}")
     r = routes[seed % len(routes)]
-    return EpisodeSpec(sc.name, SumoInputs(net=net.net, routes=net.routes, additional=net.additional),
+    window = routes_window(net.routes)
+    return EpisodeSpec(sc.name, SumoInputs(net=net.net, routes=net.routes, additional=net.additional,
+                                           begin=window.begin),
                        r.edges, r.depart_time, sc.duration, r.depart_lane, r.depart_pos,
-                       sc.signal, sc.cut_in_after, sc.success)
+                       sc.signal, sc.cut_in_after, sc.success, window)
 
 
 def _cache_dir() -> Path:
@@ -123,7 +143,8 @@ def random_demand(net: Path, seed: int, end: float = 3600.0, density: float = 40
 
     ``density``: insertions per hour per km of lane.  Uses the bundled vehicle-type mix.
     """
-    digest = hashlib.sha256(net.read_bytes()).hexdigest()[:16]
+    vtypes = vtypes_file()
+    digest = hashlib.sha256(net.read_bytes() + vtypes.read_bytes()).hexdigest()[:16]
     out = _cache_dir() / f"trips_{digest}_{seed}_{int(end)}_{density:g}.rou.xml"
     if out.is_file():
         return out
@@ -131,11 +152,11 @@ def random_demand(net: Path, seed: int, end: float = 3600.0, density: float = 40
 
     tool = Path(sumo.SUMO_HOME) / "tools" / "randomTrips.py"
     tmp = out.with_suffix(f".{os.getpid()}.tmp.xml")
-    vtypes = vtypes_file()
     cmd = [sys.executable, str(tool), "-n", str(net), "-o", str(tmp), "--seed", str(seed),
            "-b", "0", "-e", f"{end:g}", "--insertion-density", f"{density:g}",
            "--fringe-factor", "5", "--allow-fringe", "--min-distance", "150", "--validate",
-           "--edge-permission", "passenger", "--trip-attributes", 'type="mix" departLane="best" departSpeed="max"',
+           "--edge-permission", "passenger", "--trip-attributes",
+           f'type="{MIX_VTYPE}" departLane="best" departSpeed="max"',
            "--additional-files", str(vtypes), "--remove-loops"]
     side = tmp.with_suffix(".routes.xml")  # randomTrips' own routed output; not kept
     cmd += ["-r", str(side)]
@@ -152,30 +173,46 @@ def random_demand(net: Path, seed: int, end: float = 3600.0, density: float = 40
 
 
 def vtypes_file() -> Path:
-    """The bundled vehicle-type mix (``mix`` distribution and the ``ego`` type)."""
+    """The bundled vehicle types: the ``nmp_mix`` distribution and the ``nmp_ego`` type (names
+    that no user's demand defines, so the file loads beside it)."""
     p = nets_root() / "vtypes.add.xml"
     if not p.is_file():
         raise UserError(f"{p}: the bundled vehicle types are missing (set NMP_SUMO_NETS)")
     return p
 
 
+def _depart_time(window: TimeWindow, warmup: float | None) -> float | None:
+    return None if warmup is None else window.begin + warmup
+
+
 def spec_for_net(net: str | Path, routes: str | Path | None, seed: int,
-                 duration: float = 60.0, depart_time: float = 60.0) -> EpisodeSpec:
-    """An episode on a user's net: given demand, or random demand; a random ego route."""
+                 duration: float = 60.0, warmup: float | None = None) -> EpisodeSpec:
+    """An episode on a user's net: given demand, or random demand; a random ego route.
+
+    SUMO starts at the demand's first departure; the ego departs ``warmup`` [s] later, or (None)
+    once the net has filled (:class:`~nmp_sumo.sim.window.WarmupConfig`)."""
     netp = check_sumo_file(net, "net")
     if routes is not None:
         route_files = (check_sumo_file(routes, "routes"),)
     else:
         route_files = (random_demand(netp, seed),)
+    window = routes_window(route_files)
     return EpisodeSpec(netp.name.split(".")[0], SumoInputs(net=netp, routes=route_files,
-                       additional=(vtypes_file(),)), None, depart_time, duration)
+                       additional=(vtypes_file(),), begin=window.begin), None,
+                       _depart_time(window, warmup), duration, window=window)
 
 
 def spec_for_sumocfg(cfg: str | Path, seed: int, duration: float = 60.0,
-                     depart_time: float = 120.0) -> EpisodeSpec:
-    """An episode from a ``.sumocfg`` (its demand, signals, types) with a random ego route."""
+                     warmup: float | None = None) -> EpisodeSpec:
+    """An episode from a ``.sumocfg`` (its demand, signals, types) with a random ego route.
+
+    SUMO starts at the configuration's ``<begin>``; the ego departs ``warmup`` [s] later, or
+    (None) once the net has filled; the episode ends by its ``<end>``.  The bundled types are
+    added after the configuration's own additional files (SUMO's ``-a`` replaces that list)."""
     p = check_sumo_file(cfg, "configuration")
-    sumocfg_inputs(p)  # validates every file it names, with errors naming them
-    return EpisodeSpec(p.name.split(".")[0], SumoInputs(sumocfg=p, additional=()), None,
-                       depart_time, duration)
+    _, routes, adds = sumocfg_inputs(p)  # validates every file it names, with errors naming them
+    window = sumocfg_window(p, routes + adds)
+    return EpisodeSpec(p.name.split(".")[0], SumoInputs(sumocfg=p, additional=adds + (vtypes_file(),),
+                                                        begin=window.begin), None,
+                       _depart_time(window, warmup), duration, window=window)
 

@@ -57,14 +57,31 @@ class SimConfig:
             raise ValueError(f"lanechange_duration: must be >= 0 [s], got {self.lanechange_duration}")
 
 
+# The bundled vehicle types (sumo_nets/vtypes.add.xml) carry this prefix so that they never
+# clash with a user's own types (``bus``, ``passenger``, ``DEFAULT_VEHTYPE``): SUMO refuses to
+# start when two files define the same id, and a user's type is never redefined.
+BUNDLED_VTYPE_PREFIX = "nmp_"
+EGO_VTYPE = "nmp_ego"  # the ego car
+MIX_VTYPE = "nmp_mix"  # the random-demand mix (a vTypeDistribution)
+
+
 @dataclass(frozen=True)
 class SumoInputs:
-    """What SUMO loads: a net with demand and additional files, or a ``.sumocfg``."""
+    """What SUMO loads: a net with demand and additional files, or a ``.sumocfg``; SUMO starts
+    at ``begin`` [s] (the scenario's window, see :mod:`nmp_sumo.sim.window`).
+
+    With a ``.sumocfg``, ``additional`` replaces the configuration's additional files on SUMO's
+    command line: list theirs too (``spec_for_sumocfg`` does)."""
 
     net: Path | None = None
     routes: tuple[Path, ...] = ()
     additional: tuple[Path, ...] = ()
     sumocfg: Path | None = None
+    begin: float = 0.0  # [s]
+
+    def __post_init__(self) -> None:
+        if not self.begin >= 0:
+            raise ValueError(f"begin: must be >= 0 [s], got {self.begin}")
 
 
 def sumo_args(inputs: SumoInputs, seed: int, cfg: SimConfig) -> list[str]:
@@ -88,7 +105,7 @@ def sumo_args(inputs: SumoInputs, seed: int, cfg: SimConfig) -> list[str]:
         "--no-warnings", "true",
         "--duration-log.disable", "true",
         "--ignore-route-errors", "true",
-        "--begin", "0",
+        "--begin", f"{inputs.begin:g}",
     ]
     return args + list(cfg.extra_args)
 
@@ -252,20 +269,33 @@ class Session:
         """Vehicles running or still to be inserted (0: the demand is exhausted)."""
         return int(libsumo.simulation.getMinExpectedNumber())
 
+    def running_vehicles(self) -> int:
+        """Vehicles in the net now (departed, not arrived)."""
+        return int(libsumo.vehicle.getIDCount())
+
+    def resolve_vtype(self, vtype: str) -> str:
+        """The loaded type for ``vtype``: itself when a loaded file defines it (a user's type
+        wins), else the bundled ``nmp_`` type of that name, else ``DEFAULT_VEHTYPE``."""
+        types = set(libsumo.vehicletype.getIDList())
+        for name in (vtype, BUNDLED_VTYPE_PREFIX + vtype):
+            if name in types:
+                return name
+        return "DEFAULT_VEHTYPE"
+
     # --- the ego --------------------------------------------------------------------------------
 
     def add_ego(self, route_edges: list[str] | tuple[str, ...], mode: str = "human",
                 ego_id: str = "ego", vtype: str = "ego", depart_lane: str = "best",
                 depart_pos: str = "base", depart_speed: str = "max") -> None:
-        """Insert the ego now on ``route_edges`` (it appears in the state after the next step)."""
+        """Insert the ego now on ``route_edges`` (it appears in the state after the next step);
+        ``vtype`` is resolved by :meth:`resolve_vtype`: by default a type ``ego`` of the loaded
+        files, else the bundled ``nmp_ego``."""
         if mode not in ("human", "external"):
             raise ValueError(f"mode: expected 'human' or 'external', got {mode!r}")
         if self._ego is not None:
             raise RuntimeError("the ego was added already")
         route_edges = tuple(route_edges)
-        types = set(libsumo.vehicletype.getIDList())
-        if vtype not in types:
-            vtype = "DEFAULT_VEHTYPE"
+        vtype = self.resolve_vtype(vtype)
         try:
             libsumo.route.add(f"{ego_id}_route", list(route_edges))
             libsumo.vehicle.add(ego_id, f"{ego_id}_route", typeID=vtype, depart="now",
@@ -354,11 +384,11 @@ class Session:
 
     def add_vehicle(self, vid: str, route_edges: list[str], vtype: str = "DEFAULT_VEHTYPE",
                     depart_lane: str = "best", depart_pos: str = "base", depart_speed: str = "0") -> None:
-        """Insert a plain SUMO vehicle now (for staged situations in scenarios and tests)."""
+        """Insert a plain SUMO vehicle now (for staged situations in scenarios and tests);
+        ``vtype`` is resolved by :meth:`resolve_vtype`."""
         try:
             libsumo.route.add(f"{vid}_route", list(route_edges))
-            libsumo.vehicle.add(vid, f"{vid}_route", typeID=vtype if vtype in
-                                libsumo.vehicletype.getIDList() else "DEFAULT_VEHTYPE",
+            libsumo.vehicle.add(vid, f"{vid}_route", typeID=self.resolve_vtype(vtype),
                                 depart="now", departLane=depart_lane, departPos=depart_pos,
                                 departSpeed=depart_speed)
         except Exception as e:

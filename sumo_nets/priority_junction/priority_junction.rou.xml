@@ -2,18 +2,18 @@
 <!-- priority_junction demand, 0-3600 s, Poisson arrivals (period="exp(rate)", rate [veh/s]).
      Major road: 0.10 veh/s through per direction (360 veh/h) plus 0.02 veh/s turning each way;
      minor road: 0.008 veh/s per movement and approach (through, left, right: 86 veh/h per
-     approach), which must find gaps in the major stream. Vehicle types: "mix". -->
+     approach), which must find gaps in the major stream. Vehicle types: "nmp_mix". -->
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
-    <flow id="WC_CE" from="WC" to="CE" type="mix" begin="0" end="3600" period="exp(0.1)" departLane="best" departSpeed="max"/>
-    <flow id="EC_CW" from="EC" to="CW" type="mix" begin="0" end="3600" period="exp(0.1)" departLane="best" departSpeed="max"/>
-    <flow id="WC_CN" from="WC" to="CN" type="mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
-    <flow id="WC_CS" from="WC" to="CS" type="mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
-    <flow id="EC_CN" from="EC" to="CN" type="mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
-    <flow id="EC_CS" from="EC" to="CS" type="mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
-    <flow id="SC_CN" from="SC" to="CN" type="mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
-    <flow id="SC_CW" from="SC" to="CW" type="mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
-    <flow id="SC_CE" from="SC" to="CE" type="mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
-    <flow id="NC_CS" from="NC" to="CS" type="mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
-    <flow id="NC_CE" from="NC" to="CE" type="mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
-    <flow id="NC_CW" from="NC" to="CW" type="mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
+    <flow id="WC_CE" from="WC" to="CE" type="nmp_mix" begin="0" end="3600" period="exp(0.1)" departLane="best" departSpeed="max"/>
+    <flow id="EC_CW" from="EC" to="CW" type="nmp_mix" begin="0" end="3600" period="exp(0.1)" departLane="best" departSpeed="max"/>
+    <flow id="WC_CN" from="WC" to="CN" type="nmp_mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
+    <flow id="WC_CS" from="WC" to="CS" type="nmp_mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
+    <flow id="EC_CN" from="EC" to="CN" type="nmp_mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
+    <flow id="EC_CS" from="EC" to="CS" type="nmp_mix" begin="0" end="3600" period="exp(0.02)" departLane="best" departSpeed="max"/>
+    <flow id="SC_CN" from="SC" to="CN" type="nmp_mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
+    <flow id="SC_CW" from="SC" to="CW" type="nmp_mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
+    <flow id="SC_CE" from="SC" to="CE" type="nmp_mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
+    <flow id="NC_CS" from="NC" to="CS" type="nmp_mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
+    <flow id="NC_CE" from="NC" to="CE" type="nmp_mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
+    <flow id="NC_CW" from="NC" to="CW" type="nmp_mix" begin="0" end="3600" period="exp(0.008)" departLane="best" departSpeed="max"/>
 </routes>
