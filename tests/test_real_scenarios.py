@@ -140,10 +140,11 @@ def test_net_and_routes_with_the_users_types_start_and_log_them(folder, tmp_path
     assert df["time"].min() > BEGIN
     others = df[~df["is_ego"]]
     types = set(others["vtype"])
-    assert {"passenger", "DEFAULT_VEHTYPE"} <= types and types & {"commuter_small", "commuter_big"}
+    assert types == {"bus", "passenger", "DEFAULT_VEHTYPE", "commuter_small", "commuter_big"}
     # the user's types are theirs, not redefined: DEFAULT_VEHTYPE is the file's 6.5 m
-    assert set(others.loc[others["vtype"] == "DEFAULT_VEHTYPE", "length"]) == {6.5}
-    assert set(others.loc[others["vtype"] == "passenger", "length"]) == {4.2}
+    lengths = others.groupby("vtype")["length"].unique().map(lambda a: sorted(a.tolist())).to_dict()
+    assert lengths == {"DEFAULT_VEHTYPE": [6.5], "passenger": [4.2], "bus": [12.0],
+                       "commuter_small": [3.9], "commuter_big": [5.2]}
     ego = df[df["is_ego"]]
     assert set(ego["vtype"]) == {"nmp_ego"} and set(ego["length"]) == {4.5}
 
