@@ -1,9 +1,9 @@
 """Worker processes and Ray, the one way the project starts them.
 
 :func:`init_ray` starts or joins the Ray cluster that ``--ray ADDRESS`` names; a local cluster
-(``local``) listens on loopback only.  :func:`die_with_parent` makes a worker process end when
-the process that started it dies, even by SIGKILL, so a killed ``generate`` or ``drive`` leaves no
-orphans behind.
+(``local``) listens on loopback only.  :func:`worker_process` makes a worker process that ends
+when the process that started it dies, even by SIGKILL, so a killed ``generate`` or ``drive``
+leaves no orphans behind.
 """
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes
 import ipaddress
 import os
+import pickle
 import signal
 import sys
 import threading
@@ -68,6 +69,23 @@ def _import_ray(UserError):
 
 
 # --- workers that die with their parent -------------------------------------------------------
+
+def worker_process(ctx, target, args: tuple, extra: tuple = ()):
+    """A daemon ``ctx.Process`` that runs ``target(*args, *extra)`` and dies with this process.
+
+    ``target`` and ``args`` travel pickled as bytes and are unpickled only after
+    :func:`die_with_parent` has run: importing their modules takes seconds, and a parent killed in
+    that time must not leave the child running.  ``extra`` are objects that multiprocessing itself
+    must hand over (a ``Pipe`` end)."""
+    payload = pickle.dumps((target, tuple(args)))
+    return ctx.Process(target=_run_worker, args=(os.getpid(), payload, *extra), daemon=True)
+
+
+def _run_worker(parent_pid: int, payload: bytes, *extra) -> None:
+    die_with_parent(parent_pid)
+    target, args = pickle.loads(payload)
+    target(*args, *extra)
+
 
 _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 

@@ -32,7 +32,7 @@ from typing import Callable
 
 from nmp_sumo.errors import UserError
 from nmp_sumo.jsonio import dumps as json_dumps
-from nmp_sumo.parallel import die_with_parent, init_ray
+from nmp_sumo.parallel import init_ray, worker_process
 from nmp_sumo.sim.log import atomic_write_bytes
 
 SUITES = ("traffic_light", "unprotected_left", "priority_yield", "car_following", "town")
@@ -121,8 +121,7 @@ def _run_job(job: Job) -> dict:
 
 # --- running many -------------------------------------------------------------------------------
 
-def _child(job: Job, conn, parent_pid: int) -> None:
-    die_with_parent(parent_pid)  # a SIGKILLed drive leaves no episode running on
+def _child(job: Job, conn) -> None:
     conn.send(run_job(job))
     conn.close()
 
@@ -140,7 +139,7 @@ def run_local(jobs: list[Job], workers: int, progress: Callable[[dict], None] | 
         while pending and len(running) < max(1, workers):
             i, job = pending.pop()
             r, w = ctx.Pipe(duplex=False)
-            p = ctx.Process(target=_child, args=(job, w, os.getpid()), daemon=True)
+            p = worker_process(ctx, _child, (job,), extra=(w,))  # dies with this process
             p.start()
             w.close()
             running[r] = (i, p)

@@ -39,7 +39,7 @@ from nmp_sumo.dataset.store import (FORMAT_VERSION, episode_name, file_record, r
                                     write_manifest)
 from nmp_sumo.errors import ArgumentParser, UserError
 from nmp_sumo.jsonio import dumps as json_dumps
-from nmp_sumo.parallel import die_with_parent, init_ray
+from nmp_sumo.parallel import init_ray, worker_process
 from nmp_sumo.sensors.lidar.sensor import LidarConfig
 from nmp_sumo.sim.log import atomic_write_bytes
 from nmp_sumo.sim.nets import nets_root
@@ -108,8 +108,7 @@ def run_job(job: Job) -> dict:
     return rec
 
 
-def _worker(job: Job, result_path: str, parent_pid: int) -> None:
-    die_with_parent(parent_pid)  # a SIGKILLed generate leaves no episode running on
+def _worker(job: Job, result_path: str) -> None:
     rec = run_job(job)
     data = json_dumps(rec, sort_keys=True).encode()
     atomic_write_bytes(Path(result_path), lambda tmp: Path(tmp).write_bytes(data))
@@ -251,7 +250,7 @@ def _run_local(jobs: list[Job], workers: int, out: Path, record) -> None:
             while pending and len(running) < workers:
                 job = pending.pop(0)
                 rp = res_dir / f"{job.index}.json"
-                p = ctx.Process(target=_worker, args=(job, str(rp), os.getpid()), daemon=True)
+                p = worker_process(ctx, _worker, (job, str(rp)))  # dies with this process
                 p.start()
                 running[job.index] = (job, p, rp)
             time.sleep(0.05)
