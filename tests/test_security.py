@@ -4,7 +4,6 @@ pickle is refused with one line naming the file, and a structurally wrong checkp
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from pathlib import Path
 
@@ -83,7 +82,7 @@ def test_the_shipped_checkpoint_loads_weights_only():
 def test_a_training_checkpoint_with_optimizer_scheduler_and_rng_loads_weights_only(tmp_path):
     cfg = TrainConfig(preset="tiny", batch_size=2, steps=2, lr=1e-3, warmup_steps=1, val_every=0,
                       ckpt_every=0, progress=False, tensorboard=False)
-    cfg = apply_overrides(dataclasses.replace(cfg), ["loss.num_negatives=16"])
+    cfg = apply_overrides(cfg, ["loss.num_negatives=16"])
     train(cfg, SyntheticDataset(get_preset("tiny"), 4, seed=0), None, tmp_path / "run")
     ck = torch.load(tmp_path / "run" / "last.pt", map_location="cpu", weights_only=True)
     assert ck["step"] == 2
