@@ -5,7 +5,7 @@ a ``vTypeDistribution``).  Built in the test with the wheel's netconvert; real l
 from __future__ import annotations
 
 import gzip
-import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -188,10 +188,11 @@ def test_bundled_scenarios_keep_their_window_from_zero():
 ])
 def test_a_window_that_cannot_run_is_one_line_and_exit_2(folder, tmp_path, capsys, begin, end, expect):
     cfg = _sumocfg(folder, f"bad_{int(begin)}_{int(end)}", begin, end)
-    rc = cli(["simulate", "--sumocfg", str(cfg), "--seed", "0", "--steps", "5", "--log", str(tmp_path / "x.parquet")])
+    rc = cli(["simulate", "--sumocfg", str(cfg), "--seed", "0", "--steps", "5",
+              "--log", str(tmp_path / "x.parquet")])
     err = capsys.readouterr().err.strip()
     assert rc == 2 and len(err.splitlines()) == 1
-    assert err.startswith(f"error: {cfg.resolve()}: ") and __import__("re").search(expect, err), err
+    assert err.startswith(f"error: {cfg.resolve()}: ") and re.search(expect, err), err
     assert not (tmp_path / "x.parquet").exists()
 
 
@@ -209,7 +210,8 @@ def test_generate_from_the_sumocfg_makes_samples_with_other_vehicles(folder, tmp
     out = tmp_path / "ds"
     proc = subprocess.run([EXE, "generate", "--sumocfg", str(folder / "cross.sumocfg"), "--seed", "0",
                            "--episodes", "1", "--out", str(out), "--preset", "tiny", "--duration", "6",
-                           "--egos", "1", "--workers", "1"], capture_output=True, text=True, timeout=300)
+                           "--egos", "1", "--stride", "3", "--workers", "1"],
+                          capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-2000:]
     ds = open_dataset(out, "all", get_preset("tiny"))
     assert len(ds) >= 3

@@ -172,10 +172,11 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
         session.add_ego(route, mode=ego_mode, depart_lane=spec.depart_lane, depart_pos=spec.depart_pos)
         n_steps = steps if steps is not None else int(round(spec.duration / dt))
         if math.isfinite(end):  # the episode ends by the window's end
-            n_steps = min(n_steps, int((end - session.time) / dt + 1e-6))
-        if n_steps < 1:
-            raise UserError(f"{spec.inputs.sumocfg or spec.inputs.net}: its window ends at {end:g} s, "
-                            f"no time left for the episode after {warmup:g} s of warm-up")
+            left = int((end - session.time) / dt + 1e-6)
+            if left < 1:
+                raise UserError(f"{spec.inputs.sumocfg or spec.inputs.net}: its window ends at {end:g} s, "
+                                f"no time left for the episode after {warmup:g} s of warm-up")
+            n_steps = min(n_steps, left)
         driven = 0.0
         t_depart = None
         prev_sig = None
