@@ -231,3 +231,47 @@ def pairwise_overlaps(boxes: np.ndarray, margin: float = 0.0) -> np.ndarray:
         return np.zeros((0, 2), dtype=np.int64)
     pairs = _pairwise_kernel(boxes, float(margin))
     return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))] if len(pairs) else pairs
+
+
+@njit(cache=True)
+def _hits_over_time_kernel(ego, boxes, valid, margin):
+    n, t = ego.shape[0], ego.shape[1]
+    k = boxes.shape[0]
+    out = np.zeros((n, t), np.bool_)
+    ci = np.empty((4, 2))
+    cj = np.empty((4, 2))
+    for tt in range(t):
+        for kk in range(k):
+            if not valid[kk, tt]:
+                continue
+            b = boxes[kk, tt]
+            box_corners_into(b[0], b[1], b[2], b[3], b[4], cj)
+            cb, sb = np.cos(b[4]), np.sin(b[4])
+            rb = 0.5 * np.sqrt(b[2] * b[2] + b[3] * b[3])
+            for i in range(n):
+                if out[i, tt]:
+                    continue
+                a = ego[i, tt]
+                dx, dy = a[0] - b[0], a[1] - b[1]
+                rr = 0.5 * np.sqrt(a[2] * a[2] + a[3] * a[3]) + rb
+                if dx * dx + dy * dy >= rr * rr:  # bounding circles apart: no overlap
+                    continue
+                box_corners_into(a[0], a[1], a[2], a[3], a[4], ci)
+                if sat_corners(ci, np.cos(a[4]), np.sin(a[4]), cj, cb, sb, margin):
+                    out[i, tt] = True
+    return out
+
+
+def hits_over_time(ego: np.ndarray, boxes: np.ndarray, valid: np.ndarray,
+                   margin: float = 0.0) -> np.ndarray:
+    """``(N, T)`` bool: ego box ``ego (N, T, 5)`` overlaps, by more than ``margin`` [m] (the rule of
+    :func:`boxes_overlap`), one of the boxes ``(K, T, 5)`` that exist at ``t`` (``valid (K, T)``).
+
+    Compiled, with a bounding-circle pre-filter; a non-negative ``margin`` only shrinks overlaps,
+    so the circles stay a safe pre-filter."""
+    ego = np.ascontiguousarray(np.asarray(ego, dtype=np.float64))
+    boxes = np.ascontiguousarray(np.asarray(boxes, dtype=np.float64)).reshape(-1, ego.shape[1], 5)
+    valid = np.ascontiguousarray(np.asarray(valid, dtype=bool)).reshape(len(boxes), ego.shape[1])
+    if margin < 0:
+        raise ValueError(f"margin: must be >= 0, got {margin}")
+    return _hits_over_time_kernel(ego, boxes, valid, float(margin))

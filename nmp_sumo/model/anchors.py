@@ -182,21 +182,41 @@ def nms_sorted(boxes, iou):
     return keep[:nk]
 
 
+@njit(cache=True)
+def _iou_matrix_kernel(anchors, boxes):
+    n, k = anchors.shape[0], boxes.shape[0]
+    out = np.zeros((n, k))
+    ca = np.empty((4, 2))
+    cb = np.empty((4, 2))
+    buf = np.empty((16, 2))
+    tmp = np.empty((16, 2))
+    rb = 0.5 * np.sqrt(boxes[:, 2] ** 2 + boxes[:, 3] ** 2)
+    for i in range(n):
+        ra = 0.5 * np.sqrt(anchors[i, 2] ** 2 + anchors[i, 3] ** 2)
+        made = False
+        for j in range(k):
+            dx, dy = anchors[i, 0] - boxes[j, 0], anchors[i, 1] - boxes[j, 1]
+            if np.sqrt(dx * dx + dy * dy) >= ra + rb[j]:
+                continue
+            if not made:
+                box_corners_into(anchors[i, 0], anchors[i, 1], anchors[i, 2], anchors[i, 3], anchors[i, 4], ca)
+                made = True
+            box_corners_into(boxes[j, 0], boxes[j, 1], boxes[j, 2], boxes[j, 3], boxes[j, 4], cb)
+            inter = _clipped_area(ca, cb, buf, tmp)
+            union = anchors[i, 2] * anchors[i, 3] + boxes[j, 2] * boxes[j, 3] - inter
+            out[i, j] = min(max(inter / max(union, 1e-12), 0.0), 1.0)
+    return out
+
+
 def iou_matrix(anchors: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     """IoU ``(N, K)`` of anchors ``(N, 5)`` and boxes ``(K, 5)``; only pairs whose bounding
-    circles meet are computed (the rest are 0)."""
-    anchors = np.asarray(anchors, np.float64).reshape(-1, 5)
-    boxes = np.asarray(boxes, np.float64).reshape(-1, 5)
-    out = np.zeros((len(anchors), len(boxes)))
+    circles meet are computed (the rest are 0).  Compiled polygon clipping
+    (:func:`_clipped_area`): the IoU of :func:`rotated_iou` to float rounding."""
+    anchors = np.ascontiguousarray(np.asarray(anchors, np.float64).reshape(-1, 5))
+    boxes = np.ascontiguousarray(np.asarray(boxes, np.float64).reshape(-1, 5))
     if len(anchors) == 0 or len(boxes) == 0:
-        return out
-    ra = 0.5 * np.hypot(anchors[:, 2], anchors[:, 3])
-    rb = 0.5 * np.hypot(boxes[:, 2], boxes[:, 3])
-    d = np.hypot(anchors[:, None, 0] - boxes[None, :, 0], anchors[:, None, 1] - boxes[None, :, 1])
-    i, j = np.nonzero(d < ra[:, None] + rb[None, :])
-    if len(i):
-        out[i, j] = rotated_iou(anchors[i], boxes[j])
-    return out
+        return np.zeros((len(anchors), len(boxes)))
+    return _iou_matrix_kernel(anchors, boxes)
 
 
 # --- association and targets ------------------------------------------------------------------

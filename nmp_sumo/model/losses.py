@@ -46,7 +46,7 @@ import torch.nn.functional as F
 
 from nmp_sumo.model.anchors import AnchorTargets
 from nmp_sumo.config import GridConfig, TimeConfig
-from nmp_sumo.geometry import boxes_overlap
+from nmp_sumo.geometry import hits_over_time
 from nmp_sumo.model.network import NMPOutput
 from nmp_sumo.dataset.sample import Batch
 from nmp_sumo.model.sampler import SamplerConfig, sample_trajectories, waypoint_costs
@@ -74,14 +74,14 @@ class LossConfig:
     random_init_speed: float = 15.0  # [m/s] upper end of that random initial speed
     gamma: float = 10.0  # traffic-rule violation cost (same units as the cost volume)
     use_gamma: bool = True  # False: the "no penalty" ablation
-    collision_margin: float = 0.0  # [m] SAT margin of the collision violation
+    collision_margin: float = 0.0  # [m] SAT margin of the collision violation (>= 0: overlap by more)
     violation_weight: float = 0.0  # weight of the located violation term (not in the paper; 0 = off)
 
     def __post_init__(self) -> None:
         if len(self.reg_weights) != 6:
             raise ValueError(f"reg_weights: needs 6 values, got {len(self.reg_weights)}")
         for name in ("alpha", "cls_weight", "beta", "neg_ratio", "gamma", "random_init_speed",
-                     "violation_weight"):
+                     "violation_weight", "collision_margin"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
         if self.cls_loss not in ("ohem", "focal"):
@@ -204,18 +204,14 @@ def located_violation_loss(gt_cost: torch.Tensor, neg_cost: torch.Tensor,
 def collision_violations(xy: np.ndarray, heading: np.ndarray, ego_size, boxes: np.ndarray,
                          valid: np.ndarray, margin: float = 0.0) -> np.ndarray:
     """``(N, T)`` bool: the ego box at ``xy (N, T, 2)``, ``heading (N, T)`` overlaps one of the
-    other vehicles' boxes ``(K, T, 5)`` that exist at ``t`` (``valid (K, T)``); SAT test."""
+    other vehicles' boxes ``(K, T, 5)`` that exist at ``t`` (``valid (K, T)``); SAT test
+    (:func:`nmp_sumo.geometry.hits_over_time`, compiled)."""
     n, t = heading.shape
     if len(boxes) == 0 or not valid.any():
         return np.zeros((n, t), bool)
     ego = np.concatenate([xy, np.broadcast_to(np.asarray(ego_size, np.float64), (n, t, 2)),
                           heading[..., None]], -1)  # (N, T, 5)
-    k_idx, t_idx = np.nonzero(valid)
-    hit = boxes_overlap(ego[:, t_idx], boxes[k_idx, t_idx][None], margin)  # (N, P)
-    out = np.zeros((n, t), bool)
-    for tt in np.unique(t_idx):
-        out[:, tt] = hit[:, t_idx == tt].any(1)
-    return out
+    return hits_over_time(ego, boxes, valid, margin)
 
 
 def sample_negatives(batch: Batch, time: TimeConfig, cfg: LossConfig, seeds: list[int],

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+from numba import njit
 
 from nmp_sumo.geometry import box_corners
 from nmp_sumo.sensors.hdmap.polyline import (point_segment_distance, polyline_tail, segment_rect_distance,
@@ -137,6 +138,60 @@ def _footprint_pairs_distance(boxes: np.ndarray, segs: np.ndarray, qi: np.ndarra
     return segment_rect_distance(to_box(segs[si, 0]), to_box(segs[si, 1]), 0.5 * b[:, 2], 0.5 * b[:, 3])
 
 
+@njit(cache=True)
+def _cell_of(x, y, cell, origin, nx, ny):
+    """The grid cell id of point ``(x, y)`` (``_SegmentGrid``'s layout), -1 outside the grid."""
+    cx = int(np.floor(x / cell)) - origin[0]
+    cy = int(np.floor(y / cell)) - origin[1]
+    if cx < 0 or cy < 0 or cx > nx - 1 or cy > ny - 1:
+        return -1
+    return cx * ny + cy
+
+
+@njit(cache=True)
+def _points_on_drivable_kernel(p, lcell, lorigin, lnx, lny, lstart, lseg, lane_segs, bound,
+                               jcell, jorigin, jnx, jny, jstart, jseg, jbox, joff, jsegs):
+    """:meth:`MapQueries.points_on_drivable`, compiled: per point, the lane segments of its grid
+    cell (distance to the centre line <= half the lane width, as :func:`point_segment_distance`),
+    then the junctions whose bbox holds it (crossing-number test of the polygon)."""
+    n = p.shape[0]
+    out = np.zeros(n, np.bool_)
+    for q in range(n):
+        x, y = p[q, 0], p[q, 1]
+        c = _cell_of(x, y, lcell, lorigin, lnx, lny)
+        if c >= 0:
+            for k in range(lstart[c], lstart[c + 1]):
+                s = lseg[k]
+                ax, ay = lane_segs[s, 0, 0], lane_segs[s, 0, 1]
+                abx, aby = lane_segs[s, 1, 0] - ax, lane_segs[s, 1, 1] - ay
+                den = max(abx * abx + aby * aby, 1e-12)
+                t = min(max(((x - ax) * abx + (y - ay) * aby) / den, 0.0), 1.0)
+                dx, dy = x - (ax + t * abx), y - (ay + t * aby)
+                if np.sqrt(dx * dx + dy * dy) <= bound[s]:
+                    out[q] = True
+                    break
+        if out[q]:
+            continue
+        c = _cell_of(x, y, jcell, jorigin, jnx, jny)
+        if c < 0:
+            continue
+        for k in range(jstart[c], jstart[c + 1]):
+            j = jseg[k]
+            if x < jbox[j, 0] or x > jbox[j, 2] or y < jbox[j, 1] or y > jbox[j, 3]:
+                continue
+            crossings = 0
+            for e in range(joff[j], joff[j + 1]):
+                ax, ay = jsegs[e, 0, 0], jsegs[e, 0, 1]
+                bx, by = jsegs[e, 1, 0], jsegs[e, 1, 1]
+                if (ay > y) != (by > y):
+                    if x < ax + (y - ay) * (bx - ax) / (by - ay):
+                        crossings += 1
+            if crossings % 2 == 1:
+                out[q] = True
+                break
+    return out
+
+
 class MapQueries:
     """Queries on one :class:`VectorMap` (indexes built once)."""
 
@@ -146,6 +201,7 @@ class MapQueries:
         self._lane_segs, self._lane_owner = _segments_of(vm.lane_off, vm.lane_pts, drv)
         half = 0.5 * vm.lane_width[self._lane_owner]
         self._lane_grid = _SegmentGrid(self._lane_segs, cell, pad=half)
+        self._lane_half_width = np.ascontiguousarray(half + 1e-9)  # the test's bound per segment [m]
         yel = np.nonzero(vm.bnd_type == YELLOW)[0]
         self._yellow_segs, _ = _segments_of(vm.bnd_off, vm.bnd_pts, yel)
         self._yellow_grid = _SegmentGrid(self._yellow_segs, cell)
@@ -176,7 +232,20 @@ class MapQueries:
     # --- drivable ---------------------------------------------------------------------------
     def points_on_drivable(self, pts: np.ndarray) -> np.ndarray:
         """Points ``(K, 2)`` [m] -> ``(K,)`` bool: within half a lane width of a drivable lane's
-        centre line, or inside a junction polygon."""
+        centre line, or inside a junction polygon.  One compiled pass over the points
+        (:func:`_points_on_drivable_kernel`); :meth:`points_on_drivable_reference` is the same
+        rule in vectorised numpy."""
+        p = np.ascontiguousarray(np.asarray(pts, dtype=np.float64).reshape(-1, 2))
+        lg, jg = self._lane_grid, self._junction_grid
+        return _points_on_drivable_kernel(
+            p, float(lg.cell), lg.origin.astype(np.int64), lg.nx, lg.ny, lg.cell_start, lg.cell_seg,
+            np.ascontiguousarray(self._lane_segs), self._lane_half_width,
+            float(jg.cell), jg.origin.astype(np.int64), jg.nx, jg.ny, jg.cell_start, jg.cell_seg,
+            np.ascontiguousarray(self._junction_box), self.vm.junction_off.astype(np.int64),
+            np.ascontiguousarray(self._junction_segs))
+
+    def points_on_drivable_reference(self, pts: np.ndarray) -> np.ndarray:
+        """:meth:`points_on_drivable` in vectorised numpy (the reference the kernel is tested on)."""
         p = np.asarray(pts, dtype=np.float64).reshape(-1, 2)
         out = np.zeros(len(p), dtype=bool)
         qi, si = self._lane_grid.pairs(p, 0.0)
