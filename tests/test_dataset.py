@@ -134,7 +134,7 @@ def test_killed_worker_fails_only_its_episode_and_rerun_matches_uninterrupted(sm
         time.sleep(0.1)
     assert killed is not None
     _, err = proc.communicate(timeout=600)
-    assert proc.returncode == 1  # the run completed, reporting the failed episode
+    assert proc.returncode == 3  # the run completed, reporting the failed episode (exit 3: some failed)
     m = read_manifest(out)
     failed = [k for k, e in m["episodes"].items() if e["status"] != "ok"]
     assert failed == ["000000"] and "killed by signal 9" in m["episodes"]["000000"]["reason"]

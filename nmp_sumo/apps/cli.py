@@ -23,6 +23,7 @@ BENCHES = {
     "model": "nmp_sumo.apps.bench.model",
     "generate": "nmp_sumo.apps.bench.generate",
     "drive": "nmp_sumo.apps.bench.drive",
+    "train": "nmp_sumo.apps.bench.train",
 }
 
 

@@ -14,13 +14,13 @@ run in this process with the arguments printed before it starts.
 
 from __future__ import annotations
 
-import json
 import shutil
 import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from nmp_sumo import jsonio
 from nmp_sumo.errors import ArgumentParser, UserError
 
 
@@ -121,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
         "closed_loop_table": str(drive_out / "results.md"), "closed_loop_json": str(drive_out / "summary.json"),
         "open_loop_tables": str(ol / "tables.md"), "videos": videos, "figures": figures,
         "checkpoint": str(ckpt), "minutes": round((time.time() - t_start) / 60, 1)}
-    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    (out / "summary.json").write_text(jsonio.dumps(summary, indent=1) + "\n")
     print("\n== demo done in {:.1f} min".format(summary["minutes"]))
     for k, v in summary.items():
         print(f"  {k}: {v}")

@@ -65,7 +65,7 @@ class Sample:
 class Batch:
     """``B`` samples; boxes padded to ``K = max K_b`` with ``gt_valid = False``."""
 
-    inputs: torch.Tensor  # (B, C, H, W) float32
+    inputs: torch.Tensor  # (B, C, H, W) float32 (uint8 from collate(..., float_inputs=False))
     gt_boxes: torch.Tensor  # (B, K, T, 5) float32
     gt_valid: torch.Tensor  # (B, K, T) bool
     gt_points: torch.Tensor  # (B, K) int64 (0 for padding)
@@ -92,18 +92,21 @@ class Batch:
                      None if self.ego_past is None else mv(self.ego_past), self.keys)
 
 
-def _stack_inputs(arrays: list[np.ndarray]) -> torch.Tensor:
-    """``(B, C, H, W)`` float32 from per-sample arrays, stacked in their own dtype (uint8 from a
-    dataset: a quarter of the bytes) and converted once, by torch."""
+def _stack_inputs(arrays: list[np.ndarray], to_float: bool = True) -> torch.Tensor:
+    """``(B, C, H, W)`` from per-sample arrays, stacked in their own dtype (uint8 from a
+    dataset: a quarter of the bytes) and, with ``to_float``, converted once, by torch."""
     first = np.asarray(arrays[0])
     out = np.empty((len(arrays),) + first.shape, first.dtype)
     for i, a in enumerate(arrays):
         out[i] = a
-    return torch.from_numpy(out).to(torch.float32)
+    x = torch.from_numpy(out)
+    return x.to(torch.float32) if to_float else x
 
 
-def collate(items: list[tuple[int, Sample]] | list[Sample]) -> Batch:
-    """Stack samples (or ``(index, sample)`` pairs) into a :class:`Batch`, padding boxes."""
+def collate(items: list[tuple[int, Sample]] | list[Sample], float_inputs: bool = True) -> Batch:
+    """Stack samples (or ``(index, sample)`` pairs) into a :class:`Batch`, padding boxes.
+    ``float_inputs=False`` keeps the inputs in the samples' dtype (the training loader's choice:
+    uint8 passes between processes in a quarter of the bytes)."""
     pairs = [it if isinstance(it, tuple) else (-1, it) for it in items]
     samples = [s for _, s in pairs]
     b = len(samples)
@@ -119,7 +122,7 @@ def collate(items: list[tuple[int, Sample]] | list[Sample]) -> Batch:
         points[i, :n] = s.gt_points
     f32 = lambda v: torch.tensor(np.asarray(v, np.float32))  # noqa: E731
     return Batch(
-        inputs=_stack_inputs([s.inputs for s in samples]),
+        inputs=_stack_inputs([s.inputs for s in samples], float_inputs),
         gt_boxes=torch.from_numpy(boxes), gt_valid=torch.from_numpy(valid),
         gt_points=torch.from_numpy(points),
         demo=torch.from_numpy(np.stack([np.asarray(s.demo, np.float32) for s in samples])),

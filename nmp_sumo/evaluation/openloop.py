@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,6 +33,7 @@ import torch
 
 from nmp_sumo.model.baselines.manual_cost import ManualCostConfig, fill_boxes, plan_manual, road_mask
 from nmp_sumo.config import Preset, get_preset
+from nmp_sumo import jsonio
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation import report as rp
 from nmp_sumo.evaluation.detection import DetectionAccumulator, OrientationAccumulator
@@ -46,6 +46,7 @@ from nmp_sumo.sensors.lidar.viz import save_png
 from nmp_sumo.dataset.loader import RuleContext
 from nmp_sumo.dataset.rules import queries_for
 from nmp_sumo.dataset.sample import Sample, SampleDataset, SyntheticDataset, collate
+from nmp_sumo.model.precision import PRECISIONS, autocast, check_precision
 from nmp_sumo.model.sampler import plan
 from nmp_sumo.model.config import TrainConfig
 from nmp_sumo.model.checkpoint import check_dataset, in_channels, load_checkpoint, predict_positions, select_channels
@@ -123,9 +124,11 @@ class EvalConfig:
     batch_size: int = 8
     max_samples: int = 0  # 0 = the whole split
     figures: int = 12
+    precision: str = "auto"  # the networks' precision (nmp_sumo.model.precision)
     detection: DetectionConfig = field(default_factory=DetectionConfig)
 
     def __post_init__(self) -> None:
+        check_precision(self.precision)
         for name in ("plan_samples", "batch_size"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: must be >= 1, got {getattr(self, name)}")
@@ -310,7 +313,9 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                 x = select_channels(batch.inputs, p.grid.Z, p.time.num_sweeps, ds.map_channels)
             with torch.no_grad():
                 if m.kind == "nmp":
-                    out = m.model(x)
+                    with autocast(cfg.precision, device):
+                        out = m.model(x)
+                    out = out.float()
                     # a planning-only ablation has no trained perception: decoding its untrained
                     # scores would spend minutes in NMS for numbers nobody reads
                     dets = decode_detections(out, g, cfg.detection) if m.perceives else None
@@ -439,7 +444,7 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
             "failed_plans": m.failures,
             "det_threshold": m.cfg.det_threshold if m.cfg is not None else None,
             "operating_point": op_of.get(id(m))}
-    (out / "results.json").write_text(json.dumps(raw, indent=1))
+    (out / "results.json").write_text(jsonio.dumps(raw, indent=1))
     return out / "tables.md"
 
 
@@ -472,8 +477,9 @@ def draw_figures(out: Path, ds: SampleDataset, methods: list[Method], picks, cfg
         s = ds[i]
         b = collate([(i, s)]).to(dev)
         x = select_channels(b.inputs, m.preset.grid.Z, m.preset.time.num_sweeps, ds.map_channels)
-        with torch.no_grad():
+        with torch.no_grad(), autocast(cfg.precision, dev):
             o = m.model(x)
+        o = o.float()
         det = decode_detections(o, g, cfg.detection)[0]
         cost = o.cost[0].float().cpu()
         pl = plan(cost, s.init_speed, s.init_curvature, g, tc, cfg.plan_samples, plan_seed(cfg.seed, i))
@@ -499,10 +505,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--figures", type=int, default=12, help="figure-4 pictures to draw")
     p.add_argument("--batch-size", type=int, default=8)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--precision", default="auto", choices=PRECISIONS,
+                   help="the networks' precision: auto = bf16 where the hardware has bf16 units")
     args = p.parse_args(argv)
     try:
         cfg = EvalConfig(plan_samples=args.plan_samples, seed=args.seed, batch_size=args.batch_size,
-                         max_samples=args.max_samples, figures=args.figures)
+                         max_samples=args.max_samples, figures=args.figures, precision=args.precision)
     except ValueError as e:
         raise UserError(str(e)) from None
     if args.checkpoint:

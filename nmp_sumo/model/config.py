@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.model.losses import LossConfig
+from nmp_sumo.model.precision import check_precision
 
 MODELS = ("nmp", "ego-motion", "il")  # what ``TrainConfig.model`` may name
 
@@ -49,6 +50,9 @@ class TrainConfig:
     # Table 1 (forecasting) and as the Manual-cost baseline's obstacles; it travels with the
     # checkpoint (``export_checkpoint(..., det_threshold=...)`` sets it from a validation eval)
     det_threshold: float = 0.5
+    # "auto": bf16 mixed precision where the device has bf16 matrix units, else fp32
+    # (:mod:`nmp_sumo.model.precision`); a checkpoint records the precision it was trained at
+    precision: str = "auto"
     tensorboard: bool = True
     progress: bool = True
     loss: LossConfig = field(default_factory=LossConfig)
@@ -71,6 +75,7 @@ class TrainConfig:
             raise ValueError(f"lr: must be > 0, got {self.lr}")
         if not 0 <= self.det_threshold <= 1:
             raise ValueError(f"det_threshold: must be in [0, 1], got {self.det_threshold}")
+        check_precision(self.precision)
         if self.detection_only and self.planning_only:
             raise ValueError("detection_only: cannot be combined with planning_only")
         if self.trainable not in TRAINABLE:

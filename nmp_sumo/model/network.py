@@ -50,6 +50,11 @@ class NMPOutput:
     # (B, T, H, W) cost volume, clipped to [-cost_clip, cost_clip]; None from NMP.perception
     cost: torch.Tensor | None = None
 
+    def float(self) -> "NMPOutput":
+        """The outputs in fp32 (what a bf16 autocast forward hands to the losses and the planner)."""
+        return NMPOutput(cls_logits=self.cls_logits.float(), reg=self.reg.float(),
+                         cost=None if self.cost is None else self.cost.float())
+
 
 class SyncableBatchNorm(nn.BatchNorm2d):
     """BatchNorm2d whose training statistics span every DDP process (plain BN in one process).

@@ -25,6 +25,7 @@ from nmp_sumo.errors import UserError
 from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.geometry import ego_to_world, world_to_ego
 from nmp_sumo.model.network import for_inference
+from nmp_sumo.model.precision import autocast, resolve_precision
 from nmp_sumo.planning.base import Planner, PlannerInput, PlannedTrajectory
 from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.model.config import TrainConfig
@@ -44,9 +45,14 @@ def ego_past_from_history(history: np.ndarray, num_past: int) -> np.ndarray:
 
 
 class _Learned(Planner):
-    def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig) -> None:
+    """A planner around a trained network.  ``precision`` (:mod:`nmp_sumo.model.precision`):
+    "auto" runs the network in bf16 where the device has bf16 matrix units, else fp32."""
+
+    def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig,
+                 precision: str = "auto") -> None:
         self.model, self.preset, self.cfg = model.eval(), preset, cfg
         self.device = next(model.parameters()).device
+        self.precision = resolve_precision(precision, self.device)
 
     def _check(self, inp: PlannerInput) -> None:
         tc = self.preset.time
@@ -96,8 +102,8 @@ class ILBaselinePlanner(_Learned):
     def plan(self, inp: PlannerInput) -> PlannedTrajectory:
         self._check(inp)
         past = torch.from_numpy(ego_past_from_history(inp.history, self.preset.time.num_sweeps))
-        with torch.no_grad():
-            xy = self.model(self._inputs(inp), past[None].to(self.device))[0].cpu().numpy()
+        with torch.no_grad(), autocast(self.precision, self.device):
+            xy = self.model(self._inputs(inp), past[None].to(self.device))[0].float().cpu().numpy()
         return self._world(inp, xy)
 
 
@@ -113,8 +119,8 @@ class ManualCostPlanner(_Learned):
 
     def __init__(self, model, preset, cfg, num_samples: int = 10_000, seed: int = 0,
                  cost_cfg: ManualCostConfig = ManualCostConfig(),
-                 commitment: float = MANUAL_COMMITMENT) -> None:
-        super().__init__(model, preset, cfg)
+                 commitment: float = MANUAL_COMMITMENT, precision: str = "auto") -> None:
+        super().__init__(model, preset, cfg, precision)
         self.num_samples, self.seed, self.cost_cfg = num_samples, seed, cost_cfg
         self._calls = 0
         self.commitment = PlanCommitment(commitment)
@@ -132,9 +138,9 @@ class ManualCostPlanner(_Learned):
     def obstacles(self, x: torch.Tensor):
         """The detections (with forecasts) of input ``(1, C, H, W)`` that become obstacles: those
         at least ``cost_cfg.score_threshold`` probable."""
-        with torch.no_grad():
+        with torch.no_grad(), autocast(self.precision, self.device):
             out = self._fast.perception(x.contiguous(memory_format=torch.channels_last))
-        return decode_detections(out, self.preset.grid, self._det_cfg)[0]
+        return decode_detections(out.float(), self.preset.grid, self._det_cfg)[0]
 
     def plan(self, inp: PlannerInput) -> PlannedTrajectory:
         self._check(inp)

@@ -21,6 +21,7 @@ from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.model.network import for_inference
+from nmp_sumo.model.precision import autocast
 from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.planning.guard import (GuardConfig, ObstacleMemory, align_to_lanes, hit_counts,
@@ -51,8 +52,8 @@ class NMPPlanner(_Learned):
     def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig, num_samples: int = 10_000,
                  seed: int = 0, commitment: float = DEFAULT_COMMITMENT,
                  guard: GuardConfig | None = GuardConfig() if DEFAULT_GUARD else None,
-                 queries=None) -> None:
-        super().__init__(model, preset, cfg)
+                 queries=None, precision: str = "auto") -> None:
+        super().__init__(model, preset, cfg, precision)
         if cfg.model != "nmp":
             raise UserError(f"nmp planner: the checkpoint holds a {cfg.model!r} model, not NMP")
         if cfg.detection_only:
@@ -89,9 +90,13 @@ class NMPPlanner(_Learned):
         with torch.no_grad():
             x = self._inputs(inp).contiguous(memory_format=torch.channels_last)
             if self.guard is None:
-                cost, boxes = self._fast.cost_volume(x)[0].contiguous(), None
+                with autocast(self.precision, self.device):
+                    cost = self._fast.cost_volume(x)
+                cost, boxes = cost[0].float().contiguous(), None
             else:
-                out = self._fast(x)
+                with autocast(self.precision, self.device):
+                    out = self._fast(x)
+                out = out.float()
                 cost = out.cost[0].contiguous()
                 boxes = decode_detections(out, self.preset.grid, self._det_cfg)[0].boxes
                 if self.queries is not None:

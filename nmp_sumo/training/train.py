@@ -33,7 +33,7 @@ of the same global batch; BatchNorm statistics are synchronized) follow the same
 from __future__ import annotations
 
 import argparse
-import json
+import dataclasses
 import math
 import os
 import sys
@@ -48,12 +48,14 @@ from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.dataset import open_dataset
 from nmp_sumo.dataset.rules import rule_violations
 from nmp_sumo.dataset.sample import Batch, SampleDataset, SyntheticDataset, collate
+from nmp_sumo import jsonio
 from nmp_sumo.errors import UserError
 from nmp_sumo.model.anchors import build_targets, make_anchors
 from nmp_sumo.model.baselines.ego_motion import imitation_loss
 from nmp_sumo.model.checkpoint import build_model, check_dataset, in_channels, predict_positions, \
     read_checkpoint, rescaled_init, run_preset, save_checkpoint, select_channels
 from nmp_sumo.model.config import MODELS, PERCEPTION_HEADS, TrainConfig, apply_overrides
+from nmp_sumo.model.precision import autocast, resolve_precision
 from nmp_sumo.model.losses import Losses, Negatives, ViolationFn, flatten_logits, sample_negatives, \
     stack_targets, total_loss
 from nmp_sumo.model.sampler import plan
@@ -118,7 +120,9 @@ def negative_seed(seed: int, step: int, index: int) -> int:
 
 
 class PrepareBatch:
-    """collate + anchor targets + negatives (runs in DataLoader workers)."""
+    """collate + anchor targets + negatives (runs in DataLoader workers).  The inputs stay in
+    the dataset's dtype (uint8: a quarter of float32's bytes to pass between processes);
+    :func:`network_input` converts them where the network runs."""
 
     def __init__(self, preset: Preset, cfg: TrainConfig, violation_fn: ViolationFn | None) -> None:
         self.preset, self.cfg, self.violation_fn = preset, cfg, violation_fn
@@ -126,7 +130,7 @@ class PrepareBatch:
 
     def __call__(self, items: list) -> Prepared:
         step = items[0][0]
-        batch = collate([(i, s) for _, i, s in items])
+        batch = collate([(i, s) for _, i, s in items], float_inputs=False)
         if self.cfg.model != "nmp":  # the baselines learn from the demonstration alone
             return Prepared(step, batch, (), None)
         boxes, valid = batch.gt_boxes.numpy().astype(np.float64), batch.gt_valid.numpy()
@@ -197,13 +201,24 @@ def _mean_over_ranks(x: torch.Tensor, world: int) -> torch.Tensor:
     return x
 
 
+def network_input(inputs: torch.Tensor, preset: Preset, map_channels: int) -> torch.Tensor:
+    """The batch's inputs ``(B, C, H, W)`` (any dtype) as the network takes them: the run's
+    sweeps and the map (:func:`select_channels`), float32, channels-last (the faster layout for
+    oneDNN's convolutions; the model is kept channels-last too)."""
+    x = select_channels(inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
+    return x.to(dtype=torch.float32, memory_format=torch.channels_last)
+
+
 def _step_losses(model, prep: Prepared, preset: Preset, cfg: TrainConfig, device,
                  map_channels: int) -> Losses:
     batch = prep.batch.to(device)
-    x = select_channels(batch.inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
+    x = network_input(batch.inputs, preset, map_channels)
     if cfg.model != "nmp":
-        return _baseline_losses(model, cfg.model, x, batch)
-    out = model(x)
+        with autocast(cfg.precision, device):
+            return _baseline_losses(model, cfg.model, x, batch)
+    with autocast(cfg.precision, device):
+        out = model(x)
+    out = out.float()  # the losses run in fp32
     targets = None if cfg.planning_only else tuple(t.to(device) for t in prep.targets)
     neg = None if cfg.detection_only else prep.negatives
     return total_loss(out, batch, targets, neg, preset.grid, cfg.loss)
@@ -211,7 +226,7 @@ def _step_losses(model, prep: Prepared, preset: Preset, cfg: TrainConfig, device
 
 def _baseline_losses(model, kind: str, x: torch.Tensor, batch: Batch) -> Losses:
     """The imitation loss of a baseline, in the :class:`Losses` slots (as ``planning``)."""
-    pred = predict_positions(model, kind, x, batch.ego_past)
+    pred = predict_positions(model, kind, x, batch.ego_past).float()
     il = imitation_loss(pred, batch.demo).mean()
     zero = il * 0.0
     return Losses(total=il, perception=zero, cls=zero, reg=zero, planning=il)
@@ -237,9 +252,10 @@ def _validate_baseline(model, ds: SampleDataset, preset: Preset, cfg: TrainConfi
     count = 0
     with torch.no_grad():
         for idx in _val_batches(ds, cfg):
-            batch = collate([(i, ds[i]) for i in idx]).to(device)
-            x = select_channels(batch.inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
-            pred = predict_positions(model, cfg.model, x, batch.ego_past)
+            batch = collate([(i, ds[i]) for i in idx], float_inputs=False).to(device)
+            x = network_input(batch.inputs, preset, map_channels)
+            with autocast(cfg.precision, device):
+                pred = predict_positions(model, cfg.model, x, batch.ego_past).float()
             il = float(imitation_loss(pred, batch.demo).mean())
             end = float(torch.linalg.vector_norm(pred[:, -1] - batch.demo[:, -1], dim=-1).mean())
             for key, v in (("total", il), ("planning", il), ("plan_l2_end", end)):
@@ -263,8 +279,10 @@ def validate(model: torch.nn.Module, ds: SampleDataset, preset: Preset, cfg: Tra
         for idx in _val_batches(ds, cfg):
             prep = prep_fn([(-1, i, ds[i]) for i in idx])
             batch = prep.batch.to(device)
-            x = select_channels(batch.inputs, preset.grid.Z, preset.time.num_sweeps, map_channels)
-            out = model(x)
+            x = network_input(batch.inputs, preset, map_channels)
+            with autocast(cfg.precision, device):
+                out = model(x)
+            out = out.float()
             ls = total_loss(out, batch, tuple(t.to(device) for t in prep.targets),
                             prep.negatives, preset.grid, cfg.loss)
             label = prep.targets[0].to(device)
@@ -327,8 +345,9 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
     rank, world, device = _dist_setup()
     if cfg.batch_size % world:
         raise UserError(f"batch_size: {cfg.batch_size} is not divisible by {world} processes")
+    cfg = dataclasses.replace(cfg, precision=resolve_precision(cfg.precision, device))  # recorded
     torch.manual_seed(cfg.seed)
-    model = build_model(cfg, preset, in_channels(preset, m)).to(device)
+    model = build_model(cfg, preset, in_channels(preset, m)).to(device, memory_format=torch.channels_last)
     apply_trainable(model, cfg)
     opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=cfg.lr,
                             weight_decay=cfg.weight_decay)
@@ -407,7 +426,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
                 rec = {"step": step, "total": logged[0], "cls": logged[1], "reg": logged[2],
                        "planning": logged[3], "grad_norm": float(gnorm), "lr": sched.get_last_lr()[0]}
                 with open(out_dir / "losses.jsonl", "a") as f:
-                    f.write(json.dumps(rec) + "\n")
+                    f.write(jsonio.dumps(rec) + "\n")
                 if writer is not None:
                     for key in ("total", "cls", "reg", "planning", "grad_norm", "lr"):
                         writer.add_scalar(f"train/{key}", rec[key], step)
@@ -417,7 +436,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
             if cfg.val_every and step % cfg.val_every == 0 and dataset_val is not None and rank == 0:
                 vals = validate(model, dataset_val, preset, cfg, device, m, violation_fn)
                 with open(out_dir / "val.jsonl", "a") as f:
-                    f.write(json.dumps({"step": step, **vals}) + "\n")
+                    f.write(jsonio.dumps({"step": step, **vals}) + "\n")
                 if writer is not None:
                     for key, v in vals.items():
                         writer.add_scalar(f"val/{key}", v, step)
