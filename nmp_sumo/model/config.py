@@ -5,6 +5,7 @@ network's kind and input, the optimizer's schedule and the loss; ``--set key=val
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 
 from nmp_sumo.config import get_preset
@@ -59,6 +60,10 @@ class TrainConfig:
 
     def __post_init__(self) -> None:
         get_preset(self.preset)
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, float) and not math.isfinite(v):
+                raise ValueError(f"{f.name}: must be a finite number, got {v}")
         if self.model not in MODELS:
             raise ValueError(f"model: unknown model {self.model!r}, expected one of {', '.join(MODELS)}")
         if self.model != "nmp" and (self.detection_only or self.planning_only):

@@ -37,7 +37,8 @@ equal shards gives exactly the single-process gradient of the same global batch.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, fields
 from typing import Any, Callable
 
 import numpy as np
@@ -78,6 +79,11 @@ class LossConfig:
     violation_weight: float = 0.0  # weight of the located violation term (not in the paper; 0 = off)
 
     def __post_init__(self) -> None:
+        for f in fields(self):
+            vals = getattr(self, f.name)
+            for v in (vals if isinstance(vals, tuple) else (vals,)):
+                if isinstance(v, float) and not math.isfinite(v):
+                    raise ValueError(f"{f.name}: must be finite numbers, got {vals}")
         if len(self.reg_weights) != 6:
             raise ValueError(f"reg_weights: needs 6 values, got {len(self.reg_weights)}")
         for name in ("alpha", "cls_weight", "beta", "neg_ratio", "gamma", "random_init_speed",

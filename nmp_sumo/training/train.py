@@ -320,6 +320,9 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
     check_dataset(dataset_train, preset, "dataset_train")
     if dataset_val is not None:
         check_dataset(dataset_val, preset, "dataset_val")
+    if len(dataset_train) == 0:
+        raise UserError("dataset_train: no training samples (an empty train split); generate "
+                        "more episodes or use --split auto")
     m = cfg.map_channels or dataset_train.map_channels
     if m != dataset_train.map_channels:
         raise UserError(f"map_channels: {m} set, the dataset has {dataset_train.map_channels}")
@@ -416,7 +419,18 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
             opt.zero_grad(set_to_none=True)
             ls.total.backward()
             gnorm = torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
-            opt.step()
+            kept = f"the last good state is in {last}" if last.exists() else "no checkpoint was written"
+            try:
+                opt.step()
+            except RuntimeError as e:  # AdamW's step size itself overflows float32 (a huge lr)
+                if "overflow" not in str(e):
+                    raise
+                raise NonFiniteLoss(f"the weights became non-finite at step {step + 1}: the optimizer's "
+                                    f"step overflows float32 (lr {sched.get_last_lr()[0]:g}); {kept}") from None
+            if not all(bool(torch.isfinite(q).all()) for q in model.parameters()):
+                raise NonFiniteLoss(f"the weights became non-finite at step {step + 1} (lr "
+                                    f"{sched.get_last_lr()[0]:g}, gradient norm {float(gnorm):g}); "
+                                    f"nothing was saved for that step, {kept}")
             sched.step()
             step += 1
             logged = _mean_over_ranks(torch.stack([ls.total, ls.cls, ls.reg, ls.planning]).detach(),
@@ -494,7 +508,7 @@ def main(argv: list[str] | None = None) -> int:
         cfg = TrainConfig(preset=args.preset, model=args.model)
     except ValueError as e:
         raise UserError(str(e)) from None
-    cfg = apply_overrides(cfg, args.overrides + ([f"steps={args.steps}"] if args.steps else []))
+    cfg = apply_overrides(cfg, args.overrides + ([f"steps={args.steps}"] if args.steps is not None else []))
     ds_train, ds_val = load_dataset(args.data, get_preset(cfg.preset), cfg.seed)
     violation_fn = None if args.data.startswith("synthetic:") else rule_violations
     res = train(cfg, ds_train, ds_val, args.out, resume=args.resume, violation_fn=violation_fn)
