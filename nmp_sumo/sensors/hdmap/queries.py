@@ -264,6 +264,20 @@ class MapQueries:
                 out[rest[qi[self._inside_junction(p[rest][qi], ji)]]] = True
         return out
 
+    def points_in_junction(self, pts: np.ndarray) -> np.ndarray:
+        """Points ``(K, 2)`` [m] -> ``(K,)`` bool: inside a junction polygon (the junction half of
+        :meth:`points_on_drivable`)."""
+        p = np.asarray(pts, dtype=np.float64).reshape(-1, 2)
+        out = np.zeros(len(p), dtype=bool)
+        qi, ji = self._junction_grid.pairs(p, 0.0)
+        bx = self._junction_box[ji]
+        q = p[qi]
+        inb = (q[:, 0] >= bx[:, 0]) & (q[:, 0] <= bx[:, 2]) & (q[:, 1] >= bx[:, 1]) & (q[:, 1] <= bx[:, 3])
+        qi, ji = qi[inb], ji[inb]
+        if len(qi):
+            out[qi[self._inside_junction(p[qi], ji)]] = True
+        return out
+
     def _inside_junction(self, q: np.ndarray, ji: np.ndarray) -> np.ndarray:
         """Crossing-number test of points ``q`` ``(K, 2)`` against junction polygons ``ji`` ``(K,)``."""
         off = self.vm.junction_off
