@@ -77,7 +77,7 @@ def test_seed_not_an_integer(tmp_path, straight_net):
 
 def test_net_without_a_drivable_ego_route(tmp_path, pedestrian_net):
     log = tmp_path / "o.parquet"
-    assert_user_error(run_cli("simulate", "--net", str(pedestrian_net), "--routes", str(BAD / "empty.rou.xml"),
+    assert_user_error(run_cli("simulate", "--net", str(pedestrian_net), "--routes", str(BAD / "footpath_trip.rou.xml"),
                               "--seed", "1", "--log", str(log)), "pedestrian_only.net.xml", "no drivable route")
     assert not log.exists()
     # without demand the random-demand generator fails first: still one line naming the net
