@@ -94,6 +94,18 @@ def pixel_to_ego(rc: np.ndarray, grid: GridConfig) -> np.ndarray:
                     axis=-1)
 
 
+def path_headings(xy: np.ndarray, min_step: float = 1e-3) -> np.ndarray:
+    """Heading ``(T,)`` [rad] along a path ``(T, 2)`` given in the frame of its start: 0 at t = 0,
+    then the direction of the last step ``xy[t] - xy[t-1]``, held when the step is shorter than
+    ``min_step`` [m] (a stopped path keeps its heading)."""
+    xy = np.asarray(xy, np.float64)
+    h = np.zeros(len(xy))
+    for t in range(1, len(xy)):
+        d = xy[t] - xy[t - 1]
+        h[t] = np.arctan2(d[1], d[0]) if np.hypot(d[0], d[1]) >= min_step else h[t - 1]
+    return h
+
+
 # --- oriented boxes ---------------------------------------------------------------------------
 
 def box_corners(boxes: np.ndarray) -> np.ndarray:

@@ -150,6 +150,13 @@ class NMPDataset:
             init_curvature=float(L["init"][s, 2]), ego_size=size, violation_context=ctx,
             ego_past=L["ego_past"][s], key=key)
 
+    def demos(self) -> np.ndarray:
+        """Every sample's demonstration ``(N, T, 2)`` [m], in dataset order, from the shards'
+        labels alone (no input is decoded)."""
+        out = [np.asarray(self.shard(e).labels["demo"]) for e in self.episodes]
+        t = self.time.num_plan_steps
+        return np.concatenate(out) if out else np.zeros((0, t, 2), np.float32)
+
     def __getstate__(self):  # DataLoader workers: reopen files in the worker
         d = dict(self.__dict__)
         d["_open"], d["_logs"], d["_signal_steps"] = OrderedDict(), OrderedDict(), {}

@@ -39,7 +39,10 @@ from nmp_sumo.evaluation import report as rp
 from nmp_sumo.evaluation.detection import DetectionAccumulator, OrientationAccumulator
 from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.evaluation.figures import figure4, tags
+from nmp_sumo.sensors.hdmap.channels import NUM_CHANNELS, ROUTE
 from nmp_sumo.evaluation.forecasting import ForecastAccumulator
+from nmp_sumo.dataset.maneuvers import classify_maneuver
+from nmp_sumo.evaluation.maneuvers import ManeuverAccumulator, leaves_route, reaches_junction
 from nmp_sumo.evaluation.planning_metrics import LaneFn, PlanningAccumulator
 from nmp_sumo.geometry import ego_to_world, world_to_ego
 from nmp_sumo.sensors.lidar.viz import save_png
@@ -107,6 +110,7 @@ class Method:
     failures: int = 0  # plans that raised (ACC) and were replaced by a brake-to-stop
     cost_contrast: CostContrast | None = None  # NMP models with a cost volume
     orientation: OrientationAccumulator | None = None  # perceiving NMP models
+    maneuvers: ManeuverAccumulator = field(default_factory=ManeuverAccumulator)  # junction samples
 
     @property
     def plans(self) -> bool:
@@ -223,6 +227,24 @@ def open_split(spec: str, split: str, preset: Preset) -> SampleDataset:
 
 # --- per-sample work --------------------------------------------------------------------------
 
+def junction_maneuver(sample: Sample) -> str | None:
+    """The manoeuvre (left / right / straight) of a sample whose demonstration reaches a junction
+    within the horizon; None otherwise or without a map (:mod:`nmp_sumo.evaluation.maneuvers`)."""
+    ctx = sample.violation_context
+    if not isinstance(ctx, RuleContext):
+        return None
+    kind = classify_maneuver(sample.demo)
+    if kind is None or not reaches_junction(sample.demo, ctx.pose, queries_for(ctx.net)):
+        return None
+    return kind
+
+
+def route_of(sample: Sample) -> np.ndarray:
+    """The route channel ``(H, W)`` of a sample's map (the last ``NUM_CHANNELS`` input channels)."""
+    x = np.asarray(sample.inputs)
+    return x[x.shape[0] - NUM_CHANNELS + ROUTE]
+
+
 def lane_fn_for(sample: Sample) -> LaneFn | None:
     """The solid-yellow test of a dataset sample (its net and ego pose), None without a map."""
     ctx = sample.violation_context
@@ -307,6 +329,7 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
         roads = ([road_mask(s.inputs[s.inputs.shape[0] - ds.map_channels:]) for s in samples]
                  if any(m.kind in ("nmp", "manual") and m.plans for m in methods) else None)
         dets_of: dict[int, list] = {}
+        maneuver_of = [junction_maneuver(s) for s in samples]
         for mi, m in enumerate(methods):
             if m.kind in ("nmp", "ego-motion", "il"):
                 p = m.preset
@@ -348,6 +371,8 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                     xy, failed = acc_planner.plan(s, tc)
                     m.failures += int(failed)
                 m.planning.add(xy, s.demo, s.gt_boxes, s.gt_valid, s.ego_size, lane_fn_for(s))
+                if maneuver_of[j] is not None:
+                    m.maneuvers.add(maneuver_of[j], xy, s.demo, leaves_route(xy, route_of(s), g))
         for i, s in zip(idx, samples):
             for t in tags(s.inputs, s.gt_boxes, s.gt_valid, s.demo, ds.map_channels, g):
                 tagged[t].append(i)
@@ -363,7 +388,7 @@ def _vals(d: dict, times) -> list:
 
 def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]]:
     t3, t4, t1, t2 = rp.planning_table(), rp.detection_table(), rp.forecast_table(), rp.ablation_table()
-    to = rp.orientation_table()
+    to, tm = rp.orientation_table(), rp.maneuver_table()
     order = {"ego-motion": 0, "il": 1, "acc": 2, "manual": 3, "nmp": 4}
     for m in sorted(methods, key=lambda m: order[m.kind]):
         pr = m.planning.result() if m.plans else None
@@ -372,6 +397,10 @@ def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]
                + _vals(pr["lane"], (1.0, 2.0, 3.0)))
         t3.add(m.name + (f" ({m.failures} failed plans braked)" if m.failures else ""),
                m.paper_name if m.plans else None, row)
+        if m.plans:
+            mr = m.maneuvers.result()
+            tm.add(m.name, None, [v for k in ("left", "right", "straight")
+                                  for v in (mr[k]["n"], mr[k]["l2_end"], mr[k]["left_route"])])
         if m.kind != "nmp":
             continue
         ap = m.detection.mean_ap() if m.perceives else {}
@@ -388,7 +417,7 @@ def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]
                [ap.get(0.5), ap.get(0.7)] + (_vals(fr["l2"], (1.0, 2.0, 3.0)) if fr else [None] * 3)
                + (row[4:5] + row[6:7] + row[8:9] + row[9:12] if pr is not None else [None] * 6))
     return [("table3_planning", t3), ("table4_detection", t4), ("table1_forecasting", t1),
-            ("table2_ablation", t2), ("orientation", to)]
+            ("table2_ablation", t2), ("orientation", to), ("junction_maneuvers", tm)]
 
 
 def write_report(out: Path, methods: list[Method], res: dict, plan_times, header: str) -> Path:

@@ -26,7 +26,7 @@ from typing import Callable
 
 import numpy as np
 
-from nmp_sumo.geometry import boxes_overlap
+from nmp_sumo.geometry import boxes_overlap, path_headings
 
 L2_TIMES = (1.0, 2.0, 3.0)  # [s]
 COLLISION_TIMES = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)  # [s]
@@ -37,15 +37,9 @@ LaneFn = Callable[[np.ndarray], np.ndarray]
 
 
 def plan_headings(xy: np.ndarray, min_step: float = 1e-3) -> np.ndarray:
-    """Heading ``(T,)`` [rad] of a plan ``(T, 2)`` in the ego frame: 0 at t = 0 (the ego frame
-    looks along the ego), then the direction of the last step ``xy[t] - xy[t-1]``, held when the
-    step is shorter than ``min_step`` [m] (a stopped plan keeps its heading)."""
-    xy = np.asarray(xy, np.float64)
-    h = np.zeros(len(xy))
-    for t in range(1, len(xy)):
-        d = xy[t] - xy[t - 1]
-        h[t] = np.arctan2(d[1], d[0]) if np.hypot(d[0], d[1]) >= min_step else h[t - 1]
-    return h
+    """Heading ``(T,)`` [rad] of a plan ``(T, 2)`` in the ego frame (:func:`path_headings`: 0 at
+    t = 0, then the direction of the last step, held while stopped)."""
+    return path_headings(xy, min_step)
 
 
 def ego_footprints(xy: np.ndarray, ego_size: tuple[float, float]) -> np.ndarray:

@@ -129,6 +129,18 @@ def orientation_table() -> Table:
                       "median error that grows with the bin; mAP at IoU >= 0.5 hides it.")
 
 
+MANEUVER_COLUMNS = [f"{k} {c}" for k in ("left", "right", "straight") for c in ("n", "L2 3s", "off route %")]
+
+
+def maneuver_table() -> Table:
+    return Table("Junctions by manoeuvre (not in the paper): samples whose demonstration reaches a "
+                 "junction within 3 s, by its turn; plan L2 at 3 s [m] and plans leaving the route [%]",
+                 MANEUVER_COLUMNS, {}, [0, 2, 1] * 3,
+                 note="Left / right: the demonstration turns by more than 20 deg over the horizon; "
+                      "off route: a waypoint outside the route channel's lanes "
+                      "(nmp_sumo.evaluation.maneuvers).")
+
+
 def ablation_table() -> Table:
     return Table("Table 2: ablation (models 1-5)", ABLATION_COLUMNS, PAPER_ABLATION,
                  [1, 1] + [2] * 9)

@@ -51,6 +51,10 @@ class TrainConfig:
     # Table 1 (forecasting) and as the Manual-cost baseline's obstacles; it travels with the
     # checkpoint (``export_checkpoint(..., det_threshold=...)`` sets it from a validation eval)
     det_threshold: float = 0.5
+    # turn balancing of the training batches: each sample is drawn with probability ~ (1 / the
+    # count of its manoeuvre: left, right, straight, none) ** turn_balance (seeded per step);
+    # 0 = every sample equally often (the paper), 1 = every manoeuvre equally often
+    turn_balance: float = 0.0
     # "auto": bf16 mixed precision where the device has bf16 matrix units, else fp32
     # (:mod:`nmp_sumo.model.precision`); a checkpoint records the precision it was trained at
     precision: str = "auto"
@@ -81,6 +85,8 @@ class TrainConfig:
         if not 0 <= self.det_threshold <= 1:
             raise ValueError(f"det_threshold: must be in [0, 1], got {self.det_threshold}")
         check_precision(self.precision)
+        if not 0 <= self.turn_balance <= 1:
+            raise ValueError(f"turn_balance: must be in [0, 1], got {self.turn_balance}")
         if self.detection_only and self.planning_only:
             raise ValueError("detection_only: cannot be combined with planning_only")
         if self.trainable not in TRAINABLE:

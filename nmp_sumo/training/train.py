@@ -46,6 +46,7 @@ import torch.distributed as dist
 
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.dataset import open_dataset
+from nmp_sumo.dataset.maneuvers import balance_weights, classify_maneuver
 from nmp_sumo.dataset.rules import rule_violations
 from nmp_sumo.dataset.sample import Batch, SampleDataset, SyntheticDataset, collate
 from nmp_sumo import jsonio
@@ -114,6 +115,15 @@ class _Indexed(torch.utils.data.Dataset):
         return step, i, self.ds[i]
 
 
+def turn_weights(ds: SampleDataset, cfg: TrainConfig) -> np.ndarray | None:
+    """The sampling probabilities of ``cfg.turn_balance`` (None at 0: the uniform permutation),
+    from every sample's demonstration (:meth:`NMPDataset.demos`, or the samples themselves)."""
+    if cfg.turn_balance == 0:
+        return None
+    demos = ds.demos() if hasattr(ds, "demos") else np.stack([ds[i].demo for i in range(len(ds))])
+    return balance_weights([classify_maneuver(d) for d in demos], cfg.turn_balance)
+
+
 def negative_seed(seed: int, step: int, index: int) -> int:
     """The seed of sample ``index``'s negatives at ``step`` (-1: validation)."""
     return int(np.random.SeedSequence([seed, step + 1, index]).generate_state(1)[0])
@@ -143,15 +153,26 @@ class PrepareBatch:
 
 
 class StepBatches(torch.utils.data.Sampler):
-    """Yields, for each step from ``start``, this rank's slice of the global batch."""
+    """Yields, for each step from ``start``, this rank's slice of the global batch.
 
-    def __init__(self, n: int, cfg: TrainConfig, start: int, stop: int, rank: int, world: int) -> None:
+    Without ``weights``: a slice of a seeded permutation of the dataset per epoch (every sample
+    equally often).  With ``weights`` ``(n,)`` (turn balancing): ``batch_size`` indices drawn
+    with replacement with those probabilities, from the seed ``(seed, step)``, so that a resumed
+    run and every DDP rank draw the same global batch."""
+
+    def __init__(self, n: int, cfg: TrainConfig, start: int, stop: int, rank: int, world: int,
+                 weights: np.ndarray | None = None) -> None:
         self.n, self.cfg, self.start, self.stop = n, cfg, start, stop
         self.rank, self.world = rank, world
         self.local = cfg.batch_size // world
+        if weights is not None and len(weights) != n:
+            raise ValueError(f"weights: {len(weights)} for {n} samples")
+        self.weights = weights
 
     def global_indices(self, step: int) -> np.ndarray:
         b = self.cfg.batch_size
+        if self.weights is not None:
+            return np.random.default_rng([self.cfg.seed, step, 1]).choice(self.n, b, p=self.weights)
         first = step * b
         out = []
         while len(out) < b:
@@ -391,7 +412,8 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
 
     loader = torch.utils.data.DataLoader(
         _Indexed(dataset_train),
-        batch_sampler=StepBatches(len(dataset_train), cfg, start, cfg.steps, rank, world),
+        batch_sampler=StepBatches(len(dataset_train), cfg, start, cfg.steps, rank, world,
+                                  turn_weights(dataset_train, cfg)),
         collate_fn=PrepareBatch(preset, cfg, violation_fn), num_workers=cfg.num_workers)
     writer = None
     if rank == 0 and cfg.tensorboard:

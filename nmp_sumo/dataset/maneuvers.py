@@ -1,0 +1,46 @@
+"""The manoeuvre of a demonstration -- left, right, straight, or none (stopped) -- for the
+training set's turn balancing (``TrainConfig.turn_balance``) and the open-loop junction table
+(:mod:`nmp_sumo.evaluation.maneuvers`).
+
+The manoeuvre is the demonstration's heading change over the horizon (the direction of its last
+step, :func:`nmp_sumo.geometry.path_headings`): **left** above +``turn_angle`` (20 deg), **right**
+below -``turn_angle``, **straight** otherwise; a demonstration that moves less than
+``min_travel`` (2 m) has none.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from nmp_sumo.geometry import path_headings
+
+MANEUVERS = ("left", "right", "straight")
+TURN_ANGLE = math.radians(20.0)  # [rad]
+MIN_TRAVEL = 2.0  # [m]
+
+
+def classify_maneuver(demo: np.ndarray, turn_angle: float = TURN_ANGLE,
+                      min_travel: float = MIN_TRAVEL) -> str | None:
+    """``"left"``, ``"right"``, ``"straight"`` or None (moves less than ``min_travel``) of a
+    demonstration ``(T, 2)`` [m] in the ego frame."""
+    d = np.asarray(demo, np.float64)
+    if np.linalg.norm(np.diff(d, axis=0), axis=-1).sum() < min_travel:
+        return None
+    h = float(path_headings(d)[-1])
+    return "left" if h > turn_angle else "right" if h < -turn_angle else "straight"
+
+
+def balance_weights(classes: list[str | None], strength: float) -> np.ndarray:
+    """Sampling probabilities ``(N,)`` of samples whose manoeuvres are ``classes`` (None: no
+    manoeuvre, a class of its own): each sample weighs ``(1 / its class's count) ** strength``,
+    so ``strength`` 0 is uniform over samples and 1 gives every class the same share."""
+    if not 0 <= strength <= 1:
+        raise ValueError(f"strength: must be in [0, 1], got {strength}")
+    keys = ["none" if c is None else c for c in classes]
+    if not keys:
+        return np.zeros(0)
+    names, inv, counts = np.unique(np.array(keys), return_inverse=True, return_counts=True)
+    w = (1.0 / counts[inv]) ** strength
+    return w / w.sum()
