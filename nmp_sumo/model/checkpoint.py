@@ -25,7 +25,7 @@ from nmp_sumo.errors import UserError
 from nmp_sumo.model.baselines.ego_motion import EgoMotionMLP
 from nmp_sumo.model.baselines.il import ILPlanner
 from nmp_sumo.model.config import TrainConfig
-from nmp_sumo.model.network import NMP, legacy_input_norm
+from nmp_sumo.model.network import NMP
 
 # --- sizes ------------------------------------------------------------------------------------
 
@@ -88,6 +88,10 @@ def check_dataset(ds: SampleDataset, preset: Preset, name: str) -> None:
 
 # --- checkpoints ------------------------------------------------------------------------------
 
+# The checkpoint format this version writes and reads (the dict's ``format_version``).  A file
+# without one is of format 1, which had the same keys; it is read when it holds them all.
+FORMAT_VERSION = 2
+
 def _atomic_save(obj: dict, path: Path) -> None:
     tmp = path.with_name(path.name + ".tmp")
     torch.save(obj, tmp)
@@ -97,7 +101,8 @@ def _atomic_save(obj: dict, path: Path) -> None:
 def save_checkpoint(out_dir: Path, step: int, model: torch.nn.Module, opt, sched,
                     cfg: TrainConfig, map_channels: int, numbered: bool) -> Path:
     """Write ``last.pt`` (and ``step_XXXXXX.pt`` if ``numbered``) atomically."""
-    ck = {"preset": get_preset(cfg.preset).to_dict(), "train_cfg": cfg.to_dict(), "step": step,
+    ck = {"format_version": FORMAT_VERSION, "preset": get_preset(cfg.preset).to_dict(),
+          "train_cfg": cfg.to_dict(), "step": step,
           "map_channels": map_channels, "model_kind": cfg.model,
           "in_channels": in_channels(run_preset(cfg), map_channels),
           "model": model.state_dict(), "optimizer": opt.state_dict(),
@@ -120,7 +125,8 @@ def export_checkpoint(src: str | Path, dst: str | Path, half: bool = True,
     weights when ``half``) that :func:`load_checkpoint` reads like the original: what ships
     inside the package.  ``det_threshold`` replaces the detector's operating point."""
     ck = read_checkpoint(Path(src))
-    out = {k: ck[k] for k in ("preset", "train_cfg", "step", "map_channels", "model_kind", "in_channels")}
+    out = {"format_version": FORMAT_VERSION,
+           **{k: ck[k] for k in ("preset", "train_cfg", "step", "map_channels", "model_kind", "in_channels")}}
     if det_threshold is not None:
         out["train_cfg"] = {**ck["train_cfg"], "det_threshold": float(det_threshold)}
         TrainConfig.from_dict(out["train_cfg"])  # checks it
@@ -131,11 +137,11 @@ def export_checkpoint(src: str | Path, dst: str | Path, half: bool = True,
 
 def checkpoint_kind(path: str | Path) -> str:
     """Which model a checkpoint holds (``nmp``, ``ego-motion``, ``il``), without building it."""
-    return str(read_checkpoint(Path(path)).get("model_kind", "nmp"))
+    return str(read_checkpoint(Path(path))["model_kind"])
 
 
 # what every checkpoint holds; a training checkpoint adds optimizer, scheduler and rng
-REQUIRED_KEYS = ("preset", "train_cfg", "step", "map_channels", "in_channels", "model")
+REQUIRED_KEYS = ("preset", "train_cfg", "step", "map_channels", "model_kind", "in_channels", "model")
 
 
 def read_checkpoint(path: Path) -> dict:
@@ -168,6 +174,10 @@ def read_checkpoint(path: Path) -> dict:
     if not isinstance(ck, dict):
         raise UserError(f"checkpoint: {path} holds a {type(ck).__name__}, not an nmp-sumo checkpoint "
                         f"(a dict with {', '.join(REQUIRED_KEYS)})")
+    version = ck.get("format_version", 1)
+    if not isinstance(version, int) or not 1 <= version <= FORMAT_VERSION:
+        raise UserError(f"checkpoint: {path} has format version {version!r}; this nmp-sumo reads "
+                        f"formats 1 to {FORMAT_VERSION} (a newer nmp-sumo wrote it?)")
     missing = [k for k in REQUIRED_KEYS if k not in ck]
     if missing:
         hint = " (it looks like a bare state_dict)" if all(isinstance(v, torch.Tensor) for v in ck.values()) else ""
@@ -181,10 +191,9 @@ def read_checkpoint(path: Path) -> dict:
 
 def rescaled_init(state: dict, model: torch.nn.Module) -> dict:
     """Initial weights ``state`` for ``model`` with the model's own input normalization: where
-    the two scale an input channel differently (a checkpoint from before :class:`InputNorm` has
-    all ones), the first convolution's filters of that channel are rescaled so that the network
-    computes the same function."""
-    out = legacy_input_norm(state, model)
+    the two scale an input channel differently, the first convolution's filters of that channel
+    are rescaled so that the network computes the same function."""
+    out = dict(state)
     for key, new in model.state_dict().items():
         if not key.endswith("input_norm.scale"):
             continue
@@ -216,7 +225,7 @@ def load_checkpoint(path: str | Path) -> tuple[torch.nn.Module, Preset, TrainCon
         raise UserError(f"checkpoint: {path}: 'model' is not a state dict of tensors")
     state = {k: (v.float() if v.is_floating_point() else v) for k, v in ck["model"].items()}
     try:
-        model.load_state_dict(legacy_input_norm(state, model))
+        model.load_state_dict(state)
     except (KeyError, RuntimeError) as e:  # missing / unexpected keys, wrong shapes
         raise UserError(f"checkpoint: {path}: its weights do not fit a {cfg.model!r} model of preset "
                         f"{cfg.preset!r} ({' '.join(str(e).split())[:160]})") from None

@@ -94,8 +94,7 @@ class InputNorm(nn.Module):
     the same footing.  Without it the map's values are 255 times the LiDAR's, every block-1
     filter's response (and its BatchNorm statistics) is the map's, and the network learns next
     to nothing from the LiDAR.  ``scale`` is a buffer saved with the weights: a checkpoint
-    carries the normalization it was trained with (one written before it existed loads with
-    all ones)."""
+    carries the normalization it was trained with."""
 
     def __init__(self, in_channels: int, map_channels: int = 0) -> None:
         super().__init__()
@@ -108,16 +107,6 @@ class InputNorm(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return x * self.scale[None, :, None, None].to(x.dtype)
-
-
-def legacy_input_norm(state: dict, model: nn.Module) -> dict:
-    """``state`` with the ``InputNorm`` scales a checkpoint written before they existed lacks
-    added as ones (that checkpoint was trained on the raw 0..255 map)."""
-    out = dict(state)
-    for key, buf in model.state_dict().items():
-        if key.endswith("input_norm.scale") and key not in out:
-            out[key] = torch.ones_like(buf)
-    return out
 
 
 def _conv_bn_relu(cin: int, cout: int) -> list[nn.Module]:

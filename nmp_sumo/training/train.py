@@ -354,7 +354,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
         if ck["train_cfg"]["preset"] != cfg.preset or Preset.from_dict(ck["preset"]) != get_preset(cfg.preset):
             raise UserError(f"checkpoint: {last} is of preset {ck['preset']['name']!r}, "
                             f"this run is {cfg.preset!r}")
-        if ck.get("model_kind", "nmp") != cfg.model:
+        if ck["model_kind"] != cfg.model:
             raise UserError(f"checkpoint: {last} is a {ck.get('model_kind', 'nmp')!r} run, this "
                             f"run trains {cfg.model!r}")
         if ck["in_channels"] != in_channels(preset, m):
@@ -380,7 +380,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
     if ck is None and cfg.init_from:
         init = read_checkpoint(Path(cfg.init_from))
         base = get_preset(cfg.preset)
-        if cfg.model == "nmp" and init.get("model_kind", "nmp") == "nmp" \
+        if cfg.model == "nmp" and init["model_kind"] == "nmp" \
                 and init["in_channels"] == in_channels(base, m) != in_channels(preset, m):
             # the "5 sweeps" ablation from a full-input NMP: block 1 keeps the filters of the
             # sweeps it still sees (the newest) and of the map
@@ -390,7 +390,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
                 sc = init["model"]["input_norm.scale"][None, :, None, None]
                 sliced["input_norm.scale"] = select_channels(sc, preset.grid.Z, preset.time.num_sweeps, m)[0, :, 0, 0]
             init = dict(init, model={**init["model"], **sliced}, in_channels=in_channels(preset, m))
-        if init.get("model_kind", "nmp") != cfg.model or init["train_cfg"]["preset"] != cfg.preset \
+        if init["model_kind"] != cfg.model or init["train_cfg"]["preset"] != cfg.preset \
                 or init["in_channels"] != in_channels(preset, m):
             raise UserError(f"init_from: {cfg.init_from} is a {init.get('model_kind', 'nmp')!r} "
                             f"{init['train_cfg']['preset']!r} model with {init['in_channels']} input "
