@@ -21,19 +21,31 @@ _CMD = re.compile(r"(?<![\w/.-])nmp-sumo\s+([^;&]*)")
 _FLAG = re.compile(r"(?<![\w-])--[a-z][a-z0-9-]*")
 _PATH = re.compile(r"(?<![\w/.:-])((?:nmp_sumo|tests|docs|sumo_nets|training|evaluation)/[\w./-]*)")
 
-# cli.main(argv + ["--help"]) for each argv, in one process: {" ".join(argv): help text}
-_HELP_SCRIPT = """
-import contextlib, io, json, sys
+# the --help of nmp-sumo, of every subcommand and of every benchmark, from cli.main in one process:
+# {"": the top level, "drive": ..., "bench sim": ..., "dataset info": ...}
+_HELP_SCRIPT = r"""
+import contextlib, io, json, re
 from nmp_sumo.apps.cli import main
-out = {}
-for argv in json.loads(sys.argv[1]):
+
+def help_of(argv):
     buf = io.StringIO()
     with contextlib.redirect_stdout(buf):
         try:
             main(argv + ["--help"])
         except SystemExit:
             pass
-    out[" ".join(argv)] = buf.getvalue()
+    return buf.getvalue()
+
+def choices(text):  # the {a,b,c} of an argparse usage line
+    m = re.search(r"\{([\w,-]+)\}", text)
+    return m.group(1).split(",") if m else []
+
+out = {"": help_of([])}
+for sub in choices(out[""]):
+    out[sub] = help_of([sub])
+for name in choices(out.get("bench", "")):
+    out["bench " + name] = help_of(["bench", name])
+out["dataset info"] = help_of(["dataset", "info"])
 print(json.dumps(out))
 """
 
@@ -74,28 +86,19 @@ def commands(text: str) -> list[tuple[list[str], list[str]]]:
 
 
 @lru_cache(maxsize=None)
-def helps(argvs: tuple[tuple[str, ...], ...]) -> dict[str, str]:
-    r = subprocess.run([sys.executable, "-c", _HELP_SCRIPT, json.dumps([list(a) for a in argvs])],
-                       capture_output=True, text=True, cwd=ROOT, timeout=300)
+def helps() -> dict[str, str]:
+    r = subprocess.run([sys.executable, "-c", _HELP_SCRIPT], capture_output=True, text=True, cwd=ROOT,
+                       timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     return json.loads(r.stdout)
 
 
-def choices(help_text: str) -> set[str]:
-    """The ``{a,b,c}`` of an argparse usage line."""
-    m = re.search(r"\{([\w,-]+)\}", help_text)
-    return set(m.group(1).split(",")) if m else set()
-
-
 def problems(found: list[tuple[list[str], list[str]]]) -> list[str]:
     """Every command of ``found`` that is not a real subcommand, or has a flag its --help lacks."""
-    wanted = {(), ("bench",)} | {tuple(argv) for argv, _ in found}
-    texts = helps(tuple(sorted(wanted)))
-    top, benches = choices(texts[""]), choices(texts["bench"])
+    texts = helps()
     bad = []
     for argv, flags in found:
-        if argv[0] not in top or (argv[0] == "bench" and argv[1] not in benches) \
-                or (argv[0] == "dataset" and argv[1] != "info"):
+        if " ".join(argv) not in texts:
             bad.append(f"nmp-sumo {' '.join(argv)}: no such subcommand")
             continue
         text = texts[" ".join(argv)]
