@@ -345,7 +345,7 @@ def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_retu
         return float(np.hypot(*out.xy[1])), pl.last_emergency
 
     # the emergency candidates brake between the sampler's hardest and the tracker's limit
-    cfg = _tiny_nmp(GuardConfig())._emergency_cfg
+    cfg = _tiny_nmp(GuardConfig()).collision_guard.emergency_sampler
     assert (cfg.min_accel, cfg.max_accel) == (-GuardConfig().emergency_decel, -5.0)
     assert GuardConfig().emergency_decel <= TrackerConfig().max_decel
     d, emergency = first_step(GuardConfig(), 6.8)
@@ -377,12 +377,12 @@ def test_a_red_line_only_a_harder_stop_would_keep_is_no_emergency_brake(monkeypa
     crossed, as with the brake off."""
     from types import SimpleNamespace
 
-    import nmp_sumo.planning.nmp as nmp_mod
+    import nmp_sumo.planning.guard as guard_mod
 
     def wide_red_line(xy, heading, ego_length, pose, queries, signals):
         return ((xy[:, :, 0] + 0.5 * ego_length) >= 2.25 + 9.0).any(1).astype(np.int64)
 
-    monkeypatch.setattr(nmp_mod, "red_line_crossings", wide_red_line)
+    monkeypatch.setattr(guard_mod, "red_line_crossings", wide_red_line)
     preset = get_preset("tiny")
     world = SimpleNamespace(signals=())
     plans = []

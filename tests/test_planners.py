@@ -73,8 +73,8 @@ def test_nmp_planner_tiny_random_weights_drives_one_episode(commitment, guard):
     held = planner.commitment._prev is not None
     assert held == (commitment > 0)
     if guard:  # the guard remembers the last plan's obstacles (coasting)
-        assert planner._memory._boxes is not None and len(planner._memory._boxes) > 0
+        assert planner.collision_guard.memory._boxes is not None and len(planner.collision_guard.memory._boxes) > 0
     planner.reset()
     assert planner.commitment.penalty(0.0, t, np.zeros(2), 0.0, np.zeros((1, len(t), 2))) is None
     if guard:  # ... and a new episode starts with none
-        assert planner._memory._boxes is None and len(planner._memory._seen) == 0
+        assert planner.collision_guard.memory._boxes is None and len(planner.collision_guard.memory._seen) == 0

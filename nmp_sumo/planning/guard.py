@@ -40,13 +40,17 @@ detector drops for a frame or two stays an obstacle for a short while (:class:`O
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
+from nmp_sumo.config import Preset
 from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_corners, world_to_ego
+from nmp_sumo.model.decode import DetectionConfig
 from nmp_sumo.model.sampler import SamplerConfig
+from nmp_sumo.sensors.renderer import lidar_for_preset
 
 
 @dataclass(frozen=True)
@@ -410,3 +414,94 @@ def _red_kernel(xy, heading, half_length, ex, ey, eh, stops, direction):
                         break
             px, py = qx, qy
     return out
+
+
+# --- the guard as a component of a sampling planner -------------------------------------------
+
+class CollisionGuard:
+    """The guard as a component that a sampling planner is composed with (:class:`NMPPlanner`
+    takes one; any planner that scores sampled candidates can): per plan, :meth:`step` takes the
+    planner's input and its decoded detections and returns a :class:`GuardStep`, whose
+    :meth:`GuardStep.penalty` is the ``K * n_hit`` term of the argmin (the sampler's
+    ``extra_cost``) and whose :meth:`GuardStep.emergency` is the emergency brake.
+
+    ``cost_clip`` bounds the planner's per-step cost, so ``K`` (:attr:`hit_cost`) is larger than
+    any difference of two cost sums; ``queries`` (the net's MapQueries) turns on the red stop
+    line rule and the lane alignment (None: off)."""
+
+    def __init__(self, cfg: GuardConfig, preset: Preset, cost_clip: float, queries=None) -> None:
+        self.cfg, self.preset, self.queries = cfg, preset, queries
+        # as the Manual-cost planner: only detections the guard keeps enter NMS
+        self.detection = DetectionConfig(score_threshold=min(max(DetectionConfig.score_threshold,
+                                                                 cfg.score_threshold), 0.999))
+        # larger than any difference of two learned cost sums (each within +-clip per step)
+        self.hit_cost = 2.0 * preset.time.num_plan_steps * float(cost_clip) + 1.0
+        self.memory = ObstacleMemory(cfg, preset.time.plan_dt)
+        self.mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
+        base = SamplerConfig()  # GuardConfig checks emergency_decel against its min_accel
+        self.emergency_sampler = None if not cfg.emergency_decel else dataclasses.replace(
+            base, min_accel=-cfg.emergency_decel, max_accel=base.min_accel)
+
+    def reset(self) -> None:
+        self.memory.reset()
+
+    def step(self, inp, boxes: np.ndarray) -> "GuardStep":
+        """The obstacles of this plan: the detections ``boxes`` ``(D, T, 5)`` (ego frame, with
+        forecasts) put on their lanes, remembered ones coasted in, and the current sweep's
+        above-ground LiDAR returns."""
+        pose = (inp.ego.x, inp.ego.y, inp.ego.heading)
+        if self.queries is not None:
+            boxes = align_to_lanes(boxes, pose, self.queries, self.cfg)
+        boxes = self.memory.update(inp.time, pose, boxes)
+        points = None
+        if self.cfg.lidar_steps > 0:
+            g = self.preset.grid  # the current sweep: the input's first Z channels
+            points = lidar_points(np.asarray(inp.inputs)[:g.Z], g, self.mount_height,
+                                  self.cfg.lidar_min_height)
+        return GuardStep(self, inp, pose, boxes, points)
+
+
+@dataclass
+class GuardStep:
+    """The guard at one plan (:meth:`CollisionGuard.step`)."""
+
+    guard: CollisionGuard
+    inp: object  # the PlannerInput
+    pose: tuple[float, float, float]  # the ego's world pose [m, m, rad]
+    boxes: np.ndarray  # (D, T, 5) obstacles, ego frame
+    points: np.ndarray | None  # (P, 2) LiDAR obstacle points, ego frame (None: rule off)
+    obstacle_hits: np.ndarray | None = None  # (N,) of the candidates scored last (boxes + LiDAR)
+
+    def penalty(self, cands) -> np.ndarray | None:
+        """``K * n_hit`` per candidate ``(N,)`` float32, None when no candidate hits anything;
+        keeps the obstacle share of the count in :attr:`obstacle_hits` (the emergency brake is
+        for obstacles, not for red lines)."""
+        cfg, ego = self.guard.cfg, self.inp.ego
+        hits = np.zeros(len(cands), np.int64)
+        if len(self.boxes):
+            hits += hit_counts(cands.xy, cands.heading, (ego.length, ego.width), self.boxes, cfg)
+        if self.points is not None and len(self.points):
+            hits += lidar_hits(cands.xy, cands.heading, (ego.length, ego.width), self.points, cfg)
+        self.obstacle_hits = hits.copy()
+        world = getattr(self.inp, "world", None)
+        if self.guard.queries is not None and world is not None:
+            hits += red_line_crossings(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
+                                       world.signals)
+        if not hits.any():
+            return None
+        return (self.guard.hit_cost * hits).astype(np.float32)
+
+    def emergency(self, chosen, replan):
+        """``(plan, emergency)``: when the ``chosen`` plan (scored through :meth:`penalty`) still
+        hits an obstacle, ``replan(num_samples, sampler_cfg)`` draws candidates braking harder
+        than the sampler does (down to ``emergency_decel``), and its plan is taken if it hits
+        fewer obstacles (a red line that only a harder stop would keep is crossed: no emergency
+        brake for a light)."""
+        g = self.guard
+        if g.emergency_sampler is None or self.obstacle_hits is None or self.obstacle_hits[chosen.index] == 0:
+            return chosen, False
+        first = int(self.obstacle_hits[chosen.index])
+        hard = replan(g.cfg.emergency_samples, g.emergency_sampler)
+        if int(self.obstacle_hits[hard.index]) < first:
+            return hard, True
+        return chosen, False
