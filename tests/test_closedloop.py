@@ -198,6 +198,18 @@ def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(
     assert row["episodes"] == 2 and row["failed"] == 0
     assert summary["sumo"]["priority_yield"]["progress_vs_sumo"] == pytest.approx(1.0)
     assert "| acc |" in (out / "results.md").read_text() and (out / "results.csv").is_file()
+    # each episode says which window it ran in and how much traffic was around the ego; in its
+    # first 4 s, seed 3 meets no one within the grid, and the table says so
+    eps = {r["seed"]: r for r in map(json.loads, (out / "episodes" / "acc" / "priority_yield.jsonl")
+                                     .read_text().splitlines())}
+    for r in eps.values():
+        assert r["window"]["begin"] == 0.0 and r["window"]["warmup"] == pytest.approx(120.0)
+    assert eps[3]["vehicles_around"] == 0.0 and eps[4]["vehicles_around"] > 1.0
+    assert row["vehicles_around"] == pytest.approx(eps[4]["vehicles_around"] / 2, abs=1e-4)
+    assert row["alone_seeds"] == [3]
+    md = (out / "results.md").read_text()
+    assert "- **warning**: acc: 1 of 2 episodes had no other vehicle within the BEV grid" in md
+    assert "(seed 3)" in md
     # a shorter run into the same folder reuses the SUMO reference of seed 3 and keeps seed 4's
     assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "1", "--seed", "3",
                        "--out", str(out), "--workers", "1", "--steps", "40"]) == 0

@@ -3,11 +3,14 @@
     nmp-sumo drive --planner pdm --suite all --episodes 20 --seed 0 --out runs/drive --workers 2
     nmp-sumo drive --planner acc --scenario traffic_light --episodes 3 --seed 1 --out runs/tl --video
     nmp-sumo drive --planner sumo --net my.net.xml --episodes 5 --seed 0 --out runs/mynet
+    nmp-sumo drive --planner pdm --sumocfg city/a.sumocfg --sumocfg city/b.sumocfg --episodes 8 --seed 0 --out runs/city
 
 Seeds ``S, S+1, ..., S+N-1`` per suite.  ``--suite all`` is every shipped suite
 (:data:`nmp_sumo.closedloop.suites.SUITES`), or name some with commas; ``--scenario NAME`` is one
 suite; ``--net FILE`` is the suite named after the net file (random demand unless ``--routes``,
-a random ego route per seed).  Outputs in ``--out``: see :mod:`nmp_sumo.closedloop.suites`;
+a random ego route per seed); ``--sumocfg FILE`` (repeatable) is one suite per configuration,
+named after its file without ``.sumocfg``: its own time window, demand, signal programs and
+vehicle types, a random ego route per seed.  Outputs in ``--out``: see :mod:`nmp_sumo.closedloop.suites`;
 ``--video`` also writes ``videos/<planner>_<suite>_<seed>.mp4`` of each suite's first episode.
 
 Exit code 0 when every episode succeeded; 3 when some failed (one line ``error: F of N episodes
@@ -19,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_guard, check_planner
@@ -40,6 +44,9 @@ def build_parser() -> argparse.ArgumentParser:
     src.add_argument("--scenario", help="one shipped scenario")
     src.add_argument("--suite", help=f"'all' or comma-separated names among {', '.join(SUITES)}")
     src.add_argument("--net", help="any SUMO .net.xml[.gz] (the suite is named after the file)")
+    src.add_argument("--sumocfg", action="append",
+                     help="a .sumocfg with its own window, demand and types (repeatable; each is a suite "
+                          "named after its file)")
     p.add_argument("--routes", help="demand for --net (default: random demand)")
     p.add_argument("--episodes", type=int, required=True, help="episodes (seeds) per suite")
     p.add_argument("--seed", type=int, required=True, help="first seed")
@@ -62,13 +69,45 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _suites(a: argparse.Namespace) -> list[tuple[str, str | None]]:
-    """[(suite name, net path or None)]."""
+@dataclass(frozen=True)
+class Suite:
+    """One suite of the command: a shipped scenario, a user's net or a user's ``.sumocfg``."""
+
+    name: str
+    net: str | None = None
+    sumocfg: str | None = None
+
+    def job(self, planner: str, checkpoint: str | None, seed: int, a: argparse.Namespace,
+            commitment: float | None = None, guard: bool | None = None) -> Job:
+        return Job(planner, checkpoint, self.name, seed, self.net, a.routes, a.steps, commitment, guard,
+                   self.sumocfg)
+
+
+def _sumocfg_suites(paths: list[str], seed: int) -> list[Suite]:
+    """One suite per ``.sumocfg``, named after its file; each is read now (a missing or malformed
+    file, or a window that cannot run, is a one-line error before any episode)."""
+    from nmp_sumo.sim.scenarios import spec_for_sumocfg
+
+    out: dict[str, Suite] = {}
+    for p in paths:
+        spec = spec_for_sumocfg(p, seed)
+        cfg = spec.inputs.sumocfg
+        name = cfg.name[:-len(".sumocfg")] if cfg.name.endswith(".sumocfg") else cfg.stem
+        if name in out and out[name].sumocfg != str(cfg):
+            raise UserError(f"--sumocfg: {out[name].sumocfg} and {cfg} would both be suite {name!r}; "
+                            f"rename one")
+        out[name] = Suite(name, sumocfg=str(cfg))
+    return list(out.values())
+
+
+def _suites(a: argparse.Namespace) -> list[Suite]:
+    if a.sumocfg:
+        return _sumocfg_suites(a.sumocfg, a.seed)
     if a.net:
         from nmp_sumo.sim.nets import check_sumo_file
 
         net = check_sumo_file(a.net, "net")
-        return [(net.name.split(".")[0], str(net))]
+        return [Suite(net.name.split(".")[0], net=str(net))]
     if a.scenario:
         names = [a.scenario]
     else:
@@ -77,7 +116,7 @@ def _suites(a: argparse.Namespace) -> list[tuple[str, str | None]]:
 
     for n in names:
         get_scenario(n)  # a one-line UserError for an unknown name
-    return [(n, None) for n in names]
+    return [Suite(n) for n in names]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -103,22 +142,21 @@ def _main(a: argparse.Namespace) -> int:
     suites = _suites(a)
     out = Path(a.out)
     seeds = [a.seed + k for k in range(a.episodes)]
-    jobs = [Job(a.planner, a.checkpoint, name, s, net, a.routes, a.steps, a.commitment, guard)
-            for name, net in suites for s in seeds]
+    jobs = [su.job(a.planner, a.checkpoint, s, a, a.commitment, guard) for su in suites for s in seeds]
     # an unreadable summary or episode file fails now, not after the episodes have run
     planners = {a.planner} | ({"sumo"} if not a.no_reference else set())
-    check_outputs(out, [(p, name) for p in sorted(planners) for name, _ in suites])
+    check_outputs(out, [(p, su.name) for p in sorted(planners) for su in suites])
     reused: list[dict] = []  # SUMO-driver episodes of an earlier run in --out (same seed and steps)
     ref_jobs: list[Job] = []
     if a.planner != "sumo" and not a.no_reference:
-        for name, net in suites:
-            old = load_episodes(out, "sumo", name)
+        for su in suites:
+            old = load_episodes(out, "sumo", su.name)
             for s in seeds:
                 r = old.get(s)
                 if r is not None and r.get("status") == "ok" and r.get("steps") == a.steps:
                     reused.append(r)
                 else:
-                    ref_jobs.append(Job("sumo", None, name, s, net, a.routes, a.steps))
+                    ref_jobs.append(su.job("sumo", None, s, a))
 
     def progress(r: dict) -> None:
         m = r.get("metrics", {})
@@ -155,9 +193,9 @@ def _main(a: argparse.Namespace) -> int:
     if a.video:
         from nmp_sumo.closedloop.video import record_episode
 
-        for name, net in suites:
-            job = Job(a.planner, a.checkpoint, name, seeds[0], net, a.routes, a.steps, a.commitment, guard)
-            path = out / "videos" / f"{a.planner}_{name}_{seeds[0]}.mp4"
+        for su in suites:
+            job = su.job(a.planner, a.checkpoint, seeds[0], a, a.commitment, guard)
+            path = out / "videos" / f"{a.planner}_{su.name}_{seeds[0]}.mp4"
             record_episode(job, path)
             print(f"video: {path}", file=sys.stderr)
     mine_summary = {a.planner: summary.get(a.planner, {})}

@@ -20,6 +20,10 @@ back from an episode log (:func:`trace_from_log`).
 | ``driving_direction`` | 1 / 0.5 / 0 when the distance driven while touching a solid-yellow line is <= 2 m / <= 6 m / more (a proxy for driving against traffic) | nuPlan ``driving_direction_compliance`` thresholds (2 m, 6 m) |
 | ``driving_score``, ``cls`` | see :mod:`nmp_sumo.closedloop.scores` | CARLA leaderboard 2.x, nuPlan CLS |
 
+Beside the metrics, :func:`vehicles_around` says what traffic the ego met: the mean number of
+other vehicles whose box centre lies inside the ``cpu`` preset's BEV grid around the ego
+(28.8 m behind to 48 m ahead, 19.2 m to each side), whatever the planner; 0 is an ego alone.
+
 **At-fault rule** (nuPlan's collision classification, ``no_ego_at_fault_collisions``): at the
 collision onset, *stopped-ego* (ego speed < 0.05 m/s) is not at fault; *stopped-track* (the other
 vehicle < 0.05 m/s) is at fault; otherwise *active-rear* — the other's centre lies more than 150
@@ -44,6 +48,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from nmp_sumo.config import GridConfig, get_preset
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
 from nmp_sumo.sensors.hdmap.polyline import point_polyline_distance, segments_intersect
 from nmp_sumo.sensors.hdmap.queries import RED_STATES, MapQueries
@@ -136,6 +141,29 @@ def _dt(states) -> float:
     if len(states) < 2:
         return 0.1
     return float(np.median(np.diff([s.time for s in states])))
+
+
+# --- the traffic around the ego ----------------------------------------------------------------
+
+# the region counted by vehicles_around: the cpu preset's BEV grid, the same for every planner
+# (the rule-based ones have no preset) so that episodes compare
+AROUND_GRID = get_preset("cpu").grid
+
+
+def vehicles_around(states, grid: GridConfig = AROUND_GRID) -> float | None:
+    """Mean over ``states`` (each with its ego) of the number of other vehicles whose box centre
+    lies inside ``grid``'s region around the ego: ego frame (box centre, +x forward, +y left)
+    ``x_min <= x < x_max`` and ``y_min <= y < y_max`` [m].  None when ``states`` is empty (the
+    ego never appeared: nothing was measured, which is not an ego alone)."""
+    counts = []
+    for st in states:
+        a, e = st.actors, st.ego
+        others = np.arange(len(a)) != st.ego_index
+        rel = world_to_ego(np.stack([a.x[others], a.y[others]], axis=1), np.array([e.x, e.y]), e.heading)
+        inside = ((rel[:, 0] >= grid.x_min) & (rel[:, 0] < grid.x_max)
+                  & (rel[:, 1] >= grid.y_min) & (rel[:, 1] < grid.y_max))
+        counts.append(int(inside.sum()))
+    return float(np.mean(counts)) if counts else None
 
 
 # --- collisions -------------------------------------------------------------------------------

@@ -14,6 +14,13 @@ there): ``summary.json`` ``{planner: {suite: {episodes, failed, route_completion
 collisions_at_fault, red_light_violations, failures_to_yield, driving_score, cls, ...}}}``,
 ``results.md`` / ``results.csv`` (planners as rows, metrics as columns, one table per suite) and
 ``episodes/<planner>/<suite>.jsonl`` (one line per episode, with its reason when it failed).
+
+Each episode line says which time window the scenario ran in (``window``: begin, end [s],
+warm-up [s], vehicles in the net at the ego's departure) and how much traffic the ego met
+(``vehicles_around``: :func:`nmp_sumo.closedloop.metrics.vehicles_around`, the mean number of
+other vehicles within the cpu preset's BEV grid around the ego).  The suite table shows that mean
+as its ``around`` column, and a warning line under a planner whose episodes had no other vehicle
+around the ego for their whole length: an ego alone in an empty net is never a silent result.
 """
 
 from __future__ import annotations
@@ -39,6 +46,7 @@ SUITES = ("traffic_light", "unprotected_left", "priority_yield", "car_following"
 # summary columns: (key, how the episodes are aggregated, table header)
 COLUMNS = (
     ("episodes", "count", "episodes"), ("failed", "sum", "failed"),
+    ("vehicles_around", "mean", "around"),
     ("route_completion", "mean", "RC"), ("arrived", "mean", "arrived"),
     ("collisions", "sum", "coll."), ("collisions_at_fault", "sum", "at-fault"),
     ("red_light_violations", "sum", "red"), ("failures_to_yield", "sum", "no-yield"),
@@ -49,6 +57,8 @@ COLUMNS = (
     ("emergency_brakes", "sum", "AEB"),
     ("plan_latency_ms", "mean", "plan [ms]"), ("driving_score", "mean", "DS"), ("cls", "mean", "CLS"),
 )
+# columns read from the episode line itself rather than from its metrics
+RECORD_COLUMNS = frozenset({"vehicles_around"})
 
 
 @dataclass(frozen=True)
@@ -57,18 +67,30 @@ class Job:
 
     planner: str
     checkpoint: str | None
-    suite: str  # scenario name, or the net's stem for a --net run
+    suite: str  # scenario name, or the net's / .sumocfg's stem for a --net / --sumocfg run
     seed: int
     net: str | None = None  # --net FILE runs: the net (the suite is its stem)
     routes: str | None = None
     steps: int | None = None  # None: the scenario's duration
     commitment: float | None = None  # sampling planners' plan commitment (None: their default)
     guard: bool | None = None  # nmp's collision guard (None: its default, on)
+    sumocfg: str | None = None  # --sumocfg FILE runs: the configuration (the suite is its stem)
 
 
 def job_spec(job: Job):
-    from nmp_sumo.sim.scenarios import spec_for_net, spec_for_scenario
+    """The episode of ``job``: a shipped scenario, a user's net (``--net``) or a user's
+    ``.sumocfg`` (its own window, demand and types)."""
+    from dataclasses import replace
 
+    from nmp_sumo.sim.nets import sumocfg_inputs
+    from nmp_sumo.sim.scenarios import spec_for_net, spec_for_scenario, spec_for_sumocfg
+
+    if job.sumocfg is not None:
+        spec = spec_for_sumocfg(job.sumocfg, job.seed)
+        # the closed loop reads the net (vector map, map raster): name the configuration's own
+        # net file, which SUMO loads either way (-n repeats the config's net-file)
+        net = sumocfg_inputs(spec.inputs.sumocfg)[0]
+        return replace(spec, inputs=replace(spec.inputs, net=net))
     if job.net is not None:
         return spec_for_net(job.net, job.routes, job.seed)
     return spec_for_scenario(job.suite, job.seed)
@@ -88,7 +110,7 @@ def _run_job(job: Job) -> dict:
     import numpy as np
 
     from nmp_sumo.closedloop.loop import run_closed_loop
-    from nmp_sumo.closedloop.metrics import TraceRecorder, episode_metrics, route_length
+    from nmp_sumo.closedloop.metrics import TraceRecorder, episode_metrics, route_length, vehicles_around
     from nmp_sumo.closedloop.planners import make_planner
     from nmp_sumo.sim.episode import LEFT_NETWORK
     from nmp_sumo.sensors.hdmap.queries import MapQueries
@@ -103,10 +125,12 @@ def _run_job(job: Job) -> dict:
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
            "terminated": ep.terminated, "checkpoint": job.checkpoint, "commitment": job.commitment,
-           "guard": job.guard}
+           "guard": job.guard, "window": ep.window}
     if ep.status != "ok":
         out["status"] = "failed"
         return out
+    around = vehicles_around(rec.states)
+    out["vehicles_around"] = None if around is None else round(around, 4)
     trace = rec.trace(ep.ego_route, route_length(vm, ep.ego_route), ep.ego_arrived)
     m = episode_metrics(trace, vm, MapQueries(vm))
     m.planning_failures = res.planning_failures
@@ -207,7 +231,8 @@ def aggregate(results: list[dict]) -> dict:
         groups.setdefault((r["planner"], r["suite"]), []).append(r)
     out: dict = {}
     for (planner, suite), rs in sorted(groups.items()):
-        ok = [r["metrics"] for r in rs if r.get("status") == "ok" and "metrics" in r]
+        ok_rs = [r for r in rs if r.get("status") == "ok" and "metrics" in r]
+        ok = [r["metrics"] for r in ok_rs]
         row: dict = {}
         for key, how, _ in COLUMNS:
             if key == "episodes":
@@ -215,12 +240,16 @@ def aggregate(results: list[dict]) -> dict:
             elif key == "failed":
                 row[key] = len(rs) - len(ok)
             else:
-                vals = [float(m[key]) for m in ok if m.get(key) is not None and not _nan(m[key])]
+                src = ok_rs if key in RECORD_COLUMNS else ok
+                vals = [float(m[key]) for m in src if m.get(key) is not None and not _nan(m[key])]
                 if how == "sum":
                     row[key] = int(sum(vals))
                 else:
                     row[key] = round(sum(vals) / len(vals), 4) if vals else None
         row["failure_reasons"] = sorted({r.get("reason", "") for r in rs if r.get("status") != "ok"})[:5]
+        # episodes with no other vehicle around the ego at any step (episode lines that predate
+        # the count are not counted)
+        row["alone_seeds"] = sorted(int(r["seed"]) for r in ok_rs if r.get("vehicles_around") == 0)
         out.setdefault(planner, {})[suite] = row
     return out
 
@@ -277,8 +306,23 @@ def tables(summary: dict) -> tuple[str, str]:
             cells = [_fmt(row.get(k)) for k, _, _ in COLUMNS]
             md.append(f"| {planner} | " + " | ".join(cells) + " |")
             w.writerow([suite, planner] + [row.get(k) for k, _, _ in COLUMNS])
+        warnings = [_alone_warning(planner, summary[planner][suite]) for planner in sorted(summary)
+                    if summary[planner].get(suite, {}).get("alone_seeds")]
+        if warnings:
+            md.append("")
+            md.extend(warnings)
         md.append("")
     return "\n".join(md), buf.getvalue()
+
+
+def _alone_warning(planner: str, row: dict) -> str:
+    """One Markdown list item: the planner's episodes with no other vehicle around the ego."""
+    seeds = row["alone_seeds"]
+    shown = ", ".join(str(s) for s in seeds[:10]) + (", ..." if len(seeds) > 10 else "")
+    return (f"- **warning**: {planner}: {len(seeds)} of {row.get('episodes')} episodes had no other "
+            f"vehicle within the BEV grid around the ego for their whole length "
+            f"({'seed' if len(seeds) == 1 else 'seeds'} {shown}): an ego alone, scored without "
+            f"traffic; check the scenario's time window and demand")
 
 
 def _fmt(v) -> str:
