@@ -16,7 +16,8 @@ from nmp_sumo.model.network import NMP, Backbone
 from nmp_sumo.dataset.sample import SyntheticDataset, collate
 from nmp_sumo.model.config import TrainConfig
 from nmp_sumo.model.checkpoint import load_checkpoint, predict_positions
-from nmp_sumo.training.train import main, train
+from nmp_sumo.training.cli import main
+from nmp_sumo.training.train import train
 
 torch.set_num_threads(1)
 TINY = get_preset("tiny")

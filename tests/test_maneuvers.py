@@ -64,7 +64,7 @@ def test_balance_weights_by_hand():
 
 def test_turn_balanced_batches_are_seeded_and_balanced():
     from nmp_sumo.model.config import TrainConfig
-    from nmp_sumo.training.train import StepBatches
+    from nmp_sumo.training.batches import StepBatches
 
     classes = ["straight"] * 90 + ["left"] * 5 + ["right"] * 5
     cfg = TrainConfig(batch_size=8, turn_balance=1.0)

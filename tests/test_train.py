@@ -14,7 +14,9 @@ import torch
 from nmp_sumo.config import get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.dataset.sample import SyntheticDataset
-from nmp_sumo.training.train import NonFiniteLoss, StepBatches, main, train
+from nmp_sumo.training.train import NonFiniteLoss, train
+from nmp_sumo.training.batches import StepBatches
+from nmp_sumo.training.cli import main
 from nmp_sumo.model.config import TrainConfig, apply_overrides
 from nmp_sumo.model.checkpoint import load_checkpoint
 

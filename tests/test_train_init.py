@@ -70,13 +70,13 @@ def test_the_five_sweep_ablation_starts_from_a_full_input_nmp(tmp_path):
 
 def _strip_input_norm(src, dst):
     """A checkpoint as written before InputNorm existed (no ``input_norm.scale``)."""
-    ck = torch.load(src, map_location="cpu", weights_only=False)
+    ck = torch.load(src, map_location="cpu", weights_only=True)
     ck["model"] = {k: v for k, v in ck["model"].items() if not k.endswith("input_norm.scale")}
     torch.save(ck, dst)
     return dst
 
 
-def test_new_models_scale_the_map_and_a_checkpoint_from_before_loads_unscaled(tmp_path):
+def test_new_models_scale_the_map_and_a_checkpoint_without_input_norm_is_refused(tmp_path):
     from nmp_sumo.model.network import MAP_SCALE
 
     ds = SyntheticDataset(TINY, 8, seed=0)
@@ -85,17 +85,22 @@ def test_new_models_scale_the_map_and_a_checkpoint_from_before_loads_unscaled(tm
     c, m = m_new.in_channels, ds.map_channels
     assert m_new.input_norm.scale[c - m:].eq(MAP_SCALE).all() and m_new.input_norm.scale[:c - m].eq(1).all()
     old = _strip_input_norm(tmp_path / "a" / "last.pt", tmp_path / "old.pt")
-    m_old, *_ = load_checkpoint(old)
-    assert m_old.input_norm.scale.eq(1).all()
+    with pytest.raises(UserError, match=r"old\.pt: its weights do not fit.*input_norm\.scale"):
+        load_checkpoint(old)
+    with pytest.raises(UserError, match=r"init_from: .*old\.pt lacks 1 of this model's tensors \(input_norm\.scale\)"):
+        train(quick(init_from=str(old), steps=1), ds, None, tmp_path / "b")
 
 
-def test_init_from_a_checkpoint_from_before_input_norm_keeps_the_function(tmp_path):
-    """Its block-1 filters of the map are multiplied by 255 where the new model divides by 255."""
+def test_init_from_rescales_block1_where_the_input_scales_differ(tmp_path):
+    """A checkpoint whose map channels were scaled by 1 (not 1/255): its block-1 filters of the
+    map are multiplied by 255 where the new model divides by 255, so the function is kept."""
     ds = SyntheticDataset(TINY, 8, seed=0)
     train(quick(), ds, None, tmp_path / "a")
-    old = _strip_input_norm(tmp_path / "a" / "last.pt", tmp_path / "old.pt")
-    train(quick(init_from=str(old), lr=1e-12, warmup_steps=0, steps=1), ds, None, tmp_path / "b")
-    ma, *_ = load_checkpoint(old)
+    ck = torch.load(tmp_path / "a" / "last.pt", map_location="cpu", weights_only=True)
+    ck["model"]["input_norm.scale"] = torch.ones_like(ck["model"]["input_norm.scale"])
+    torch.save(ck, tmp_path / "unscaled.pt")
+    train(quick(init_from=str(tmp_path / "unscaled.pt"), lr=1e-12, warmup_steps=0, steps=1), ds, None, tmp_path / "b")
+    ma, *_ = load_checkpoint(tmp_path / "unscaled.pt")
     mb, *_ = load_checkpoint(tmp_path / "b" / "last.pt")
     c, m = ma.in_channels, ds.map_channels
     wa, wb = ma.block1[0].weight, mb.block1[0].weight

@@ -1,4 +1,4 @@
-"""Train the Neural Motion Planner (thin entry point of :func:`nmp_sumo.training.train.main`).
+"""Train the Neural Motion Planner (thin entry point of :func:`nmp_sumo.training.cli.main`).
 
     .venv/bin/python training/train.py --data synthetic:64 --preset tiny --out runs/tiny --steps 200
     .venv/bin/torchrun --nproc_per_node 2 training/train.py --data DIR --preset cpu --out runs/cpu
@@ -7,7 +7,7 @@
 import sys
 
 from nmp_sumo.errors import UserError
-from nmp_sumo.training.train import main
+from nmp_sumo.training.cli import main
 
 if __name__ == "__main__":
     try:

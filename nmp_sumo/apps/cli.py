@@ -29,7 +29,7 @@ BENCHES = {
 
 _DELEGATED_MODULES = (
     ("generate", "nmp_sumo.dataset.generate", "generate a demonstration dataset (resumable; --workers / --ray)"),
-    ("train", "nmp_sumo.training.train", "train NMP (or a learned baseline) on a dataset"),
+    ("train", "nmp_sumo.training.cli", "train NMP (or a learned baseline) on a dataset"),
     ("eval", "nmp_sumo.evaluation.openloop", "open-loop evaluation: the paper's tables and figures"),
     ("drive", "nmp_sumo.closedloop.drive", "closed loop: a planner drives the ego in SUMO traffic"),
     ("render", "nmp_sumo.apps.render", "draw a logged frame: map, LiDAR, actors, route (PNG)"),

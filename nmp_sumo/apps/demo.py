@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     from nmp_sumo.evaluation import openloop
     from nmp_sumo.model.checkpoint import load_checkpoint
     from nmp_sumo.model.shipped import shipped_checkpoint
-    from nmp_sumo.training import train
+    from nmp_sumo.training import cli as train_cli
 
     size = QUICK if a.quick else FULL
     gpu = torch.cuda.is_available()
@@ -99,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
         targs += ["--set", f"init_from={shipped}", "--set", "lr=2e-4",
                   "--set", f"loss.cls_loss={recipe.cls_loss}",
                   "--set", f"loss.violation_weight={recipe.violation_weight}"]
-    _run("train" if a.from_scratch else "fine-tune", train.main, targs)
+    _run("train" if a.from_scratch else "fine-tune", train_cli.main, targs)
     ckpt = run / "last.pt"
     drive_out = out / "closed_loop"
     for planner in ("nmp", "acc", "pdm"):

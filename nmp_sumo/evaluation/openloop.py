@@ -53,7 +53,7 @@ from nmp_sumo.model.precision import PRECISIONS, autocast, check_precision
 from nmp_sumo.model.sampler import plan
 from nmp_sumo.model.config import TrainConfig
 from nmp_sumo.model.checkpoint import check_dataset, in_channels, load_checkpoint, predict_positions, select_channels
-from nmp_sumo.training.train import synthetic_count
+from nmp_sumo.training.cli import synthetic_count
 
 SPLITS = ("train", "val", "test", "all")
 

@@ -2,7 +2,7 @@
 
 It is loaded only through :func:`shipped_checkpoint`, which checks the file against the sha256
 recorded beside it (``nmp_cpu.pt.sha256``); a mismatched or missing file is a one-line error.
-How it was made (command, data seeds, time) is in the README and in ``nmp_cpu.json``.
+How it was made (command, data seeds, time) is in docs/results.md and in ``nmp_cpu.json``.
 """
 
 from __future__ import annotations

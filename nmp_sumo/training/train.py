@@ -1,9 +1,7 @@
 """End-to-end training of the Neural Motion Planner (paper section 3.3).
 
-    nmp-sumo train --data DIR --preset cpu --out RUN [--resume] [--steps N] [--set key=value ...]
-    nmp-sumo train --model ego-motion --data DIR --preset cpu --out RUN_EGO   # the baselines of
-    nmp-sumo train --model il --data DIR --preset cpu --out RUN_IL            # paper section 4.1
-    torchrun --nproc_per_node 2 training/train.py --data synthetic:64 --preset tiny --out RUN
+The training loop (:func:`train`) and its validation; the command line is
+:mod:`nmp_sumo.training.cli`, the batches :mod:`nmp_sumo.training.batches`.
 
 ``--model`` picks what is trained: ``nmp`` (the default, the paper's model and loss), ``ego-motion``
 (:class:`nmp_sumo.model.baselines.ego_motion.EgoMotionMLP`) or ``il``
@@ -32,11 +30,9 @@ of the same global batch; BatchNorm statistics are synchronized) follow the same
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import math
 import os
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -45,21 +41,18 @@ import torch
 import torch.distributed as dist
 
 from nmp_sumo.config import Preset, get_preset
-from nmp_sumo.dataset import open_dataset
-from nmp_sumo.dataset.maneuvers import balance_weights, classify_maneuver
-from nmp_sumo.dataset.rules import rule_violations
-from nmp_sumo.dataset.sample import Batch, SampleDataset, SyntheticDataset, collate
+from nmp_sumo.dataset.sample import Batch, SampleDataset, collate
 from nmp_sumo import jsonio
 from nmp_sumo.errors import UserError
-from nmp_sumo.model.anchors import build_targets, make_anchors
 from nmp_sumo.model.baselines.ego_motion import imitation_loss
 from nmp_sumo.model.checkpoint import build_model, check_dataset, in_channels, predict_positions, \
     read_checkpoint, rescaled_init, run_preset, save_checkpoint, select_channels
-from nmp_sumo.model.config import MODELS, PERCEPTION_HEADS, TrainConfig, apply_overrides
+from nmp_sumo.model.config import PERCEPTION_HEADS, TrainConfig
 from nmp_sumo.model.precision import autocast, resolve_precision
-from nmp_sumo.model.losses import Losses, Negatives, ViolationFn, flatten_logits, sample_negatives, \
-    stack_targets, total_loss
+from nmp_sumo.model.losses import Losses, ViolationFn, flatten_logits, total_loss
 from nmp_sumo.model.sampler import plan
+from nmp_sumo.training.batches import PrepareBatch, Prepared, StepBatches, IndexedSteps, negative_seed, turn_weights
+
 
 
 def apply_trainable(model: torch.nn.Module, cfg: "TrainConfig") -> None:
@@ -87,107 +80,6 @@ class TrainResult:
 
 class NonFiniteLoss(UserError):
     """The loss became NaN/Inf; the message names the step and the batch's sample indices."""
-
-
-# --- data -------------------------------------------------------------------------------------
-
-@dataclass
-class Prepared:
-    """One step's local batch with its anchor targets and negative trajectories."""
-
-    step: int
-    batch: Batch
-    targets: tuple[torch.Tensor, ...]  # () for the baselines
-    negatives: Negatives | None  # None for the baselines
-
-
-class _Indexed(torch.utils.data.Dataset):
-    """``(step, i)`` -> ``(step, i, sample)``."""
-
-    def __init__(self, ds: SampleDataset) -> None:
-        self.ds = ds
-
-    def __len__(self) -> int:
-        return len(self.ds)
-
-    def __getitem__(self, key: tuple[int, int]):
-        step, i = key
-        return step, i, self.ds[i]
-
-
-def turn_weights(ds: SampleDataset, cfg: TrainConfig) -> np.ndarray | None:
-    """The sampling probabilities of ``cfg.turn_balance`` (None at 0: the uniform permutation),
-    from every sample's demonstration (:meth:`NMPDataset.demos`, or the samples themselves)."""
-    if cfg.turn_balance == 0:
-        return None
-    demos = ds.demos() if hasattr(ds, "demos") else np.stack([ds[i].demo for i in range(len(ds))])
-    return balance_weights([classify_maneuver(d) for d in demos], cfg.turn_balance)
-
-
-def negative_seed(seed: int, step: int, index: int) -> int:
-    """The seed of sample ``index``'s negatives at ``step`` (-1: validation)."""
-    return int(np.random.SeedSequence([seed, step + 1, index]).generate_state(1)[0])
-
-
-class PrepareBatch:
-    """collate + anchor targets + negatives (runs in DataLoader workers).  The inputs stay in
-    the dataset's dtype (uint8: a quarter of float32's bytes to pass between processes);
-    :func:`network_input` converts them where the network runs."""
-
-    def __init__(self, preset: Preset, cfg: TrainConfig, violation_fn: ViolationFn | None) -> None:
-        self.preset, self.cfg, self.violation_fn = preset, cfg, violation_fn
-        self.anchors = make_anchors(preset.grid)
-
-    def __call__(self, items: list) -> Prepared:
-        step = items[0][0]
-        batch = collate([(i, s) for _, i, s in items], float_inputs=False)
-        if self.cfg.model != "nmp":  # the baselines learn from the demonstration alone
-            return Prepared(step, batch, (), None)
-        boxes, valid = batch.gt_boxes.numpy().astype(np.float64), batch.gt_valid.numpy()
-        pts = batch.gt_points.numpy()
-        tg = [build_targets(self.anchors, boxes[b], valid[b], pts[b], self.cfg.loss.min_points)
-              for b in range(len(batch))]
-        seeds = [negative_seed(self.cfg.seed, step, int(i)) for i in batch.index]
-        neg = sample_negatives(batch, self.preset.time, self.cfg.loss, seeds, self.violation_fn)
-        return Prepared(step, batch, stack_targets(tg, torch.device("cpu")), neg)
-
-
-class StepBatches(torch.utils.data.Sampler):
-    """Yields, for each step from ``start``, this rank's slice of the global batch.
-
-    Without ``weights``: a slice of a seeded permutation of the dataset per epoch (every sample
-    equally often).  With ``weights`` ``(n,)`` (turn balancing): ``batch_size`` indices drawn
-    with replacement with those probabilities, from the seed ``(seed, step)``, so that a resumed
-    run and every DDP rank draw the same global batch."""
-
-    def __init__(self, n: int, cfg: TrainConfig, start: int, stop: int, rank: int, world: int,
-                 weights: np.ndarray | None = None) -> None:
-        self.n, self.cfg, self.start, self.stop = n, cfg, start, stop
-        self.rank, self.world = rank, world
-        self.local = cfg.batch_size // world
-        if weights is not None and len(weights) != n:
-            raise ValueError(f"weights: {len(weights)} for {n} samples")
-        self.weights = weights
-
-    def global_indices(self, step: int) -> np.ndarray:
-        b = self.cfg.batch_size
-        if self.weights is not None:
-            return np.random.default_rng([self.cfg.seed, step, 1]).choice(self.n, b, p=self.weights)
-        first = step * b
-        out = []
-        while len(out) < b:
-            epoch, off = divmod(first + len(out), self.n)
-            perm = np.random.default_rng([self.cfg.seed, epoch]).permutation(self.n)
-            out.extend(perm[off:off + b - len(out)].tolist())
-        return np.asarray(out)
-
-    def __iter__(self):
-        for step in range(self.start, self.stop):
-            g = self.global_indices(step)
-            yield [(step, int(i)) for i in g[self.rank * self.local:(self.rank + 1) * self.local]]
-
-    def __len__(self) -> int:
-        return max(0, self.stop - self.start)
 
 
 # --- training ---------------------------------------------------------------------------------
@@ -396,6 +288,10 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
                             f"{init['train_cfg']['preset']!r} model with {init['in_channels']} input "
                             f"channels; this run is {cfg.model!r} {cfg.preset!r} with "
                             f"{in_channels(preset, m)}")
+        missing = sorted(set(model.state_dict()) - set(init["model"]))
+        if missing:
+            raise UserError(f"init_from: {cfg.init_from} lacks {len(missing)} of this model's tensors "
+                            f"({', '.join(missing[:3])}{', ...' if len(missing) > 3 else ''})")
         model.load_state_dict(rescaled_init({k: v.float() for k, v in init["model"].items()}, model))
     if ck is not None:
         model.load_state_dict(ck["model"])
@@ -411,7 +307,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
             model, device_ids=[device.index] if device.type == "cuda" else None)
 
     loader = torch.utils.data.DataLoader(
-        _Indexed(dataset_train),
+        IndexedSteps(dataset_train),
         batch_sampler=StepBatches(len(dataset_train), cfg, start, cfg.steps, rank, world,
                                   turn_weights(dataset_train, cfg)),
         collate_fn=PrepareBatch(preset, cfg, violation_fn), num_workers=cfg.num_workers)
@@ -490,56 +386,3 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
     return TrainResult(step=step, losses=history, out_dir=out_dir)
 
 
-# --- command line -----------------------------------------------------------------------------
-
-def synthetic_count(spec: str, minimum: int) -> int:
-    """N of a ``--data synthetic:N`` spec; a UserError naming the spec when it is not >= ``minimum``."""
-    try:
-        n = int(spec.split(":", 1)[1])
-    except ValueError:
-        raise UserError(f"--data: expected synthetic:N, got {spec!r}") from None
-    if n < minimum:
-        raise UserError(f"--data: synthetic:N needs N >= {minimum}, got {n}")
-    return n
-
-
-def load_dataset(spec: str, preset: Preset, seed: int) -> tuple[SampleDataset, SampleDataset]:
-    """``synthetic:N`` -> (train, val) synthetic datasets; a directory -> its ``train`` and
-    ``val`` splits (:func:`nmp_sumo.dataset.open_dataset`, which checks the preset's grid)."""
-    if spec.startswith("synthetic:"):
-        n = synthetic_count(spec, minimum=1)
-        return (SyntheticDataset(preset, n, seed=seed),
-                SyntheticDataset(preset, max(2, n // 8), seed=seed + 1))
-    if not Path(spec).is_dir():
-        raise UserError(f"--data: {spec!r} is neither a dataset directory nor synthetic:N")
-    return open_dataset(spec, "train", preset), open_dataset(spec, "val", preset)
-
-
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="nmp-sumo train", description=__doc__.splitlines()[0])
-    p.add_argument("--data", required=True, help="dataset directory, or synthetic:N")
-    p.add_argument("--preset", default="cpu")
-    p.add_argument("--model", default="nmp", choices=MODELS,
-                   help="nmp (default) or a learned baseline of paper section 4.1")
-    p.add_argument("--out", required=True, help="run directory (checkpoints, logs)")
-    p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
-    p.add_argument("--steps", type=int, default=None, help="total optimizer steps")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
-    args = p.parse_args(argv)
-    try:
-        cfg = TrainConfig(preset=args.preset, model=args.model)
-    except ValueError as e:
-        raise UserError(str(e)) from None
-    cfg = apply_overrides(cfg, args.overrides + ([f"steps={args.steps}"] if args.steps is not None else []))
-    ds_train, ds_val = load_dataset(args.data, get_preset(cfg.preset), cfg.seed)
-    violation_fn = None if args.data.startswith("synthetic:") else rule_violations
-    res = train(cfg, ds_train, ds_val, args.out, resume=args.resume, violation_fn=violation_fn)
-    if int(os.environ.get("RANK", "0")) == 0:
-        print(f"trained to step {res.step}; checkpoints in {res.out_dir}")
-    if dist.is_initialized():
-        dist.destroy_process_group()
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

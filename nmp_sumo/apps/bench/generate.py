@@ -68,7 +68,7 @@ def _train_rate(batches: list) -> float:
     from nmp_sumo.dataset.rules import rule_violations
     from nmp_sumo.model.losses import total_loss
     from nmp_sumo.model.network import NMP
-    from nmp_sumo.training.train import PrepareBatch
+    from nmp_sumo.training.batches import PrepareBatch
     from nmp_sumo.model.config import TrainConfig
 
     preset = get_preset("cpu")

@@ -25,7 +25,8 @@ from nmp_sumo.model.network import NMP, count_macs, for_inference
 from nmp_sumo.dataset.sample import SyntheticDataset
 from nmp_sumo.sensors.renderer import MAP_CHANNELS
 from nmp_sumo.model.sampler import plan, sample_trajectories, score
-from nmp_sumo.training.train import PrepareBatch, _step_losses
+from nmp_sumo.training.batches import PrepareBatch
+from nmp_sumo.training.train import _step_losses
 from nmp_sumo.model.config import TrainConfig, apply_overrides
 
 

@@ -4,7 +4,7 @@
     nmp-sumo bench train --data DIR --steps 20 --workers 1 --json
 
 On real dataset batches at the cpu preset (batch 8, the DataLoader with ``--workers`` processes
-running :class:`nmp_sumo.training.train.PrepareBatch`: collation, anchor targets, negatives with
+running :class:`nmp_sumo.training.batches.PrepareBatch`: collation, anchor targets, negatives with
 the rule term), in one run:
 
 - ``supply_samples_per_s``: what the DataLoader delivers when nothing trains;
@@ -37,12 +37,13 @@ from nmp_sumo.errors import ArgumentParser, UserError
 from nmp_sumo.model.checkpoint import build_model, in_channels
 from nmp_sumo.model.config import TrainConfig
 from nmp_sumo.model.precision import cpu_has_bf16, resolve_precision
-from nmp_sumo.training.train import PrepareBatch, StepBatches, _Indexed, _step_losses
+from nmp_sumo.training.batches import IndexedSteps, PrepareBatch, StepBatches
+from nmp_sumo.training.train import _step_losses
 
 
 def _loader(ds, cfg: TrainConfig, preset, start: int, steps: int, workers: int):
     return torch.utils.data.DataLoader(
-        _Indexed(ds), batch_sampler=StepBatches(len(ds), cfg, start, start + steps, 0, 1),
+        IndexedSteps(ds), batch_sampler=StepBatches(len(ds), cfg, start, start + steps, 0, 1),
         collate_fn=PrepareBatch(preset, cfg, rule_violations), num_workers=workers)
 
 
