@@ -16,17 +16,20 @@ import sumolib
 NETS = Path(__file__).resolve().parent.parent / "sumo_nets"
 CATALOG = json.loads((NETS / "catalog.json").read_text())["nets"]
 BY_NAME = {e["name"]: e for e in CATALOG}
+BUILT = {n: e for n, e in BY_NAME.items() if "sumocfg" not in e}  # drawn here, built by build.py
+REAL = {n: e for n, e in BY_NAME.items() if "sumocfg" in e}  # real cities, run by their .sumocfg
 
 
 def _net(name: str):
     return sumolib.net.readNet(str(NETS / BY_NAME[name]["net"]), withInternal=True)
 
 
-def test_catalog_lists_the_five_nets():
-    assert sorted(BY_NAME) == ["arterial", "grid_town", "priority_junction", "roundabout", "unprotected_left"]
+def test_catalog_lists_the_five_nets_and_the_three_cities():
+    assert sorted(BUILT) == ["arterial", "grid_town", "priority_junction", "roundabout", "unprotected_left"]
+    assert sorted(REAL) == ["bangalore_krcircle", "bologna_acosta", "hamburg_tavf"]
 
 
-@pytest.mark.parametrize("name", sorted(BY_NAME))
+@pytest.mark.parametrize("name", sorted(BUILT))
 def test_net_loads_with_internal_lanes_and_its_files_parse(name):
     entry = BY_NAME[name]
     net = _net(name)
@@ -62,7 +65,29 @@ def test_every_bundled_type_id_carries_the_prefix_that_cannot_clash():
     assert len(ids) == 6 and all(i.startswith("nmp_") for i in ids), ids
 
 
-@pytest.mark.parametrize("name", sorted(BY_NAME))
+@pytest.mark.parametrize("name", sorted(REAL))
+def test_real_city_folder_holds_what_its_sumocfg_names_and_its_licence(name):
+    """Each real-city folder is complete (its .sumocfg's files, as the catalog lists them) and
+    carries its source note and licence beside the files."""
+    from nmp_sumo.sim.nets import get_net, sumocfg_inputs
+
+    entry = BY_NAME[name]
+    net, routes, adds = sumocfg_inputs((NETS / entry["sumocfg"]).resolve())
+    assert net == (NETS / entry["net"]).resolve()
+    assert [p.relative_to(NETS.resolve()).as_posix() for p in routes] == entry["routes"]
+    assert [p.relative_to(NETS.resolve()).as_posix() for p in adds] == entry["additional"]
+    folder = (NETS / entry["sumocfg"]).parent
+    assert (folder / "SOURCE.md").is_file() and entry["source"] == entry["sumocfg"].rsplit("/", 1)[0] + "/SOURCE.md"
+    licence = "ODbL" if name == "bangalore_krcircle" else "EPL-2.0"
+    assert licence in (folder / "SOURCE.md").read_text()
+    if licence == "EPL-2.0":
+        assert "Eclipse Public License - v 2.0" in (folder / "LICENSE.EPL-2.0").read_text()
+    assert sorted(t.getID() for t in sumolib.net.readNet(str(NETS / entry["net"])).getTrafficLights()) == entry["tls"]
+    bundled = get_net(name)
+    assert bundled.sumocfg == NETS / entry["sumocfg"] and bundled.scale == entry.get("scale", 1.0)
+
+
+@pytest.mark.parametrize("name", sorted(BUILT))
 def test_ego_routes_are_connected(name):
     net = _net(name)
     routes = BY_NAME[name]["ego_routes"]
@@ -75,7 +100,7 @@ def test_ego_routes_are_connected(name):
 
 
 def test_required_ego_route_names():
-    names = {n: set(e["ego_routes"]) for n, e in BY_NAME.items()}
+    names = {n: set(e["ego_routes"]) for n, e in BUILT.items()}
     assert "traffic_light" in names["grid_town"]
     assert len([r for r in names["grid_town"] if r.startswith("town_")]) >= 3
     assert "left_turn" in names["unprotected_left"]

@@ -8,14 +8,14 @@ import pytest
 
 from nmp_sumo.sim.episode import run_episode
 from nmp_sumo.sim.log import read_log
-from nmp_sumo.sim.scenarios import SCENARIOS, spec_for_net, spec_for_scenario, spec_for_sumocfg
+from nmp_sumo.sim.scenarios import REAL_CITY, SCENARIOS, spec_for_net, spec_for_scenario, spec_for_sumocfg
 
 REAL = Path(__file__).resolve().parents[2] / "shared" / "real_nets"
 if not REAL.is_dir():  # CI clones main next to a copy of shared/
     REAL = Path(__file__).resolve().parents[1].parent / "shared" / "real_nets"
 
 
-@pytest.mark.parametrize("name", list(SCENARIOS))
+@pytest.mark.parametrize("name", [n for n in SCENARIOS if n not in REAL_CITY])  # cities: test_real_city
 def test_every_scenario_runs_to_its_end_with_the_sumo_driver(name, tmp_path):
     spec = spec_for_scenario(name, seed=1)
     res = run_episode(spec, 1, tmp_path / "log.parquet")

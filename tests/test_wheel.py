@@ -44,7 +44,12 @@ def test_wheel_holds_every_catalog_net_the_vtypes_and_the_checkpoint(wheel):
     need = {DATA + "catalog.json", DATA + "vtypes.add.xml", "nmp_sumo/model/weights/nmp_cpu.pt"}
     for e in cat:
         need |= {DATA + p for p in [e["net"], *e.get("routes", []), *e.get("additional", [])]}
-    assert len(cat) == 5 and not need - names, sorted(need - names)
+        if "sumocfg" in e:  # a real city: its configuration, source note and licence too
+            folder = e["sumocfg"].rsplit("/", 1)[0]
+            need |= {DATA + e["sumocfg"], DATA + e["source"]}
+            need |= {DATA + p.relative_to(ROOT / "sumo_nets").as_posix()
+                     for p in (ROOT / "sumo_nets" / folder).glob("LICENSE*")}
+    assert len(cat) == 8 and not need - names, sorted(need - names)
     # every module of the package (a package missing from pyproject's list would be dropped)
     modules = {p.relative_to(ROOT).as_posix() for p in (ROOT / "nmp_sumo").rglob("*.py")}
     assert not modules - names, sorted(modules - names)
@@ -64,5 +69,6 @@ def test_installed_wheel_finds_its_nets_without_the_source_tree(wheel, tmp_path)
     pkg, root, names, ok = proc.stdout.strip().splitlines()
     assert Path(pkg).is_relative_to(site)  # the unpacked wheel, not the checkout
     assert Path(root) == site / "nmp_sumo" / "sim" / "nets_data"
-    assert names == str(["arterial", "grid_town", "priority_junction", "roundabout", "unprotected_left"])
+    assert names == str(["arterial", "bangalore_krcircle", "bologna_acosta", "grid_town", "hamburg_tavf",
+                         "priority_junction", "roundabout", "unprotected_left"])
     assert ok == "True"

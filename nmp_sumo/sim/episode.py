@@ -62,6 +62,9 @@ class EpisodeResult:
     # the time window used: {'begin': [s], 'end': [s] or None, 'warmup': [s] from begin to the
     # ego's insertion, 'vehicles_at_depart': vehicles in the net then}
     window: dict = field(default_factory=dict)
+    # a random ego route's signalised and priority junctions within the episode at the speed
+    # limits: [{'junction': id, 'kind': 'traffic_light' | 'priority'}] (empty for a named route)
+    route_junctions: list[dict] = field(default_factory=list)
 
     def summary(self) -> dict:
         return {"name": self.name, "seed": self.seed, "status": self.status, "reason": self.reason,
@@ -70,6 +73,7 @@ class EpisodeResult:
                 "ego_collisions": len(self.ego_collisions), "red_light_stops": self.red_light_stops,
                 "red_light_violations": self.red_light_violations, "staged": self.staged,
                 "terminated": self.terminated, "window": dict(self.window),
+                "route_junctions": [dict(r) for r in self.route_junctions],
                 "log": str(self.log) if self.log else None}
 
 
@@ -163,10 +167,14 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
         writer.episode["window"] = dict(res.window)
         route = spec.ego_route
         if route is None:
-            route = session.random_route(np.random.default_rng(seed))
+            route = session.random_route(np.random.default_rng(seed), duration=spec.duration)
             if not route:
                 raise UserError(f"{spec.inputs.net or spec.inputs.sumocfg}: no drivable route for the "
                                 "ego (no two connected edges that a passenger car may use)")
+            # which signalised / priority junctions the drawn route crosses within the episode
+            res.route_junctions = [{"junction": j, "kind": k}
+                                   for j, k in session.route_junctions(route, spec.duration)]
+            writer.episode["route_junctions"] = [dict(r) for r in res.route_junctions]
         res.ego_route = tuple(route)
         route_len = max(session.route_length(route), 1e-6)
         session.add_ego(route, mode=ego_mode, depart_lane=spec.depart_lane, depart_pos=spec.depart_pos)

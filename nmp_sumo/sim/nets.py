@@ -1,7 +1,8 @@
 """The bundled networks (``sumo_nets/``) and validation of user-given SUMO files.
 
 The catalog ``sumo_nets/catalog.json`` lists each net with its demand, additional files, traffic
-lights and named ego routes.  An installed wheel carries the folder as the data package
+lights and named ego routes; a real-city net (``sumo_nets/real/``) also names the ``.sumocfg`` it
+runs and the share of its demand (``scale``).  An installed wheel carries the folder as the data package
 ``nmp_sumo.sim.nets_data`` (pyproject.toml maps it); a source checkout (editable install) reads
 the top-level ``sumo_nets/``; ``$NMP_SUMO_NETS`` overrides both.
 """
@@ -69,6 +70,11 @@ class BundledNet:
     additional: tuple[Path, ...]
     tls: tuple[str, ...]
     ego_routes: dict[str, EgoRoute]
+    # a real-city scenario folder runs its own ``.sumocfg`` (its window, demand, signal programs
+    # and types); ``routes`` / ``additional`` then list the files it names
+    sumocfg: Path | None = None
+    scale: float = 1.0  # SUMO's --scale: the share of the demand inserted (1 = all of it)
+    source: str = ""  # where the files come from and their licence (real-city nets)
 
 
 def catalog() -> dict[str, BundledNet]:
@@ -88,7 +94,9 @@ def catalog() -> dict[str, BundledNet]:
         out[e["name"]] = BundledNet(
             e["name"], e.get("description", ""), d / e["net"],
             tuple(d / p for p in e.get("routes", [])), tuple(d / p for p in e.get("additional", [])),
-            tuple(e.get("tls", [])), routes)
+            tuple(e.get("tls", [])), routes,
+            d / e["sumocfg"] if e.get("sumocfg") else None, float(e.get("scale", 1.0)),
+            str(e.get("source", "")))
     return out
 
 

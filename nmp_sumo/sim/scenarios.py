@@ -1,6 +1,7 @@
 """Scenarios: a net, its demand, the ego's spawn and route, a duration and what counts as success.
 
-Shipped scenarios live in :data:`SCENARIOS`; any other SUMO net is resolved by
+Shipped scenarios live in :data:`SCENARIOS` (the real-city ones, :data:`REAL_CITY`, run their
+own ``.sumocfg`` with a seeded random ego route); any other SUMO net is resolved by
 :func:`spec_for_net` (``--net FILE [--routes FILE]``: random demand from the wheel's
 ``randomTrips.py`` when no routes are given, and a random valid ego route) or
 :func:`spec_for_sumocfg` (``--sumocfg FILE``: the demand, signal programs and vehicle types it
@@ -17,11 +18,11 @@ import hashlib
 import os
 import subprocess
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from nmp_sumo.errors import UserError
-from nmp_sumo.sim.nets import check_sumo_file, get_net, nets_root, sumocfg_inputs
+from nmp_sumo.sim.nets import BundledNet, check_sumo_file, get_net, nets_root, sumocfg_inputs
 from nmp_sumo.sim.session import MIX_VTYPE, SumoInputs
 from nmp_sumo.sim.window import TimeWindow, WarmupConfig, routes_window, sumocfg_window
 
@@ -50,7 +51,7 @@ class Scenario:
     name: str
     tests: str  # one line: what it tests
     net: str  # bundled net name (sumo_nets/catalog.json)
-    ego_routes: tuple[str, ...]  # catalog route names; the seed picks one
+    ego_routes: tuple[str, ...]  # catalog route names, the seed picks one; () a random route
     duration: float  # [s] simulated after the ego departs
     signal: str = ""  # '' | 'red_on_arrival' | 'permissive_on_arrival': staged signal timing
     cut_in_after: float | None = None  # [s] after departure: a neighbour cuts in ahead of the ego
@@ -70,7 +71,21 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
              "grid_town", ("town_eastbound_turns", "town_northbound_turns", "town_westbound_turns",
                            "town_southbound_turns"), duration=90.0,
              success=Success(min_route_completion=0.6)),
+    # real cities (sumo_nets/real/): each runs its own .sumocfg (window, demand, signal plans,
+    # types); the seed draws an ego route that crosses a signalised or priority junction
+    Scenario("real_bologna", "real city centre (Bologna): real signal plans, buses and bus lanes, "
+             "a random route through signalised or priority junctions", "bologna_acosta", (),
+             duration=60.0, success=Success(min_route_completion=0.5)),
+    Scenario("real_hamburg", "real multi-lane arterials (Hamburg test field, half demand): a random "
+             "route through signalised or priority junctions", "hamburg_tavf", (),
+             duration=60.0, success=Success(min_route_completion=0.5)),
+    Scenario("real_bangalore", "real LEFT-hand traffic (Bengaluru): a random route through "
+             "signalised or priority junctions", "bangalore_krcircle", (),
+             duration=60.0, success=Success(min_route_completion=0.5)),
 )}
+
+# the real-city scenarios, one per bundled city (the ``real_city`` suite of ``drive``)
+REAL_CITY: tuple[str, ...] = ("real_bologna", "real_hamburg", "real_bangalore")
 
 
 def get_scenario(name: str) -> Scenario:
@@ -113,7 +128,8 @@ class EpisodeSpec:
                 "routes": [str(p) for p in self.inputs.routes],
                 "ego_route": list(self.ego_route) if self.ego_route else None,
                 "depart_time": self.depart_time, "duration": self.duration, "signal": self.signal,
-                "cut_in_after": self.cut_in_after, **self.window.describe()}
+                "cut_in_after": self.cut_in_after, **self.window.describe(),
+                **({"scale": self.inputs.scale} if self.inputs.scale != 1.0 else {})}
 
 
 def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
@@ -121,6 +137,8 @@ def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
     scenario's routes; SUMO's seed varies the traffic)."""
     sc = get_scenario(name)
     net = get_net(sc.net)
+    if net.sumocfg is not None:
+        return _spec_for_bundled_sumocfg(sc, net, seed)
     routes = [net.ego_routes[r] for r in sc.ego_routes if r in net.ego_routes]
     if not routes:
         raise UserError(f"scenario {name}: net {sc.net} has none of the ego routes {list(sc.ego_routes)}")
@@ -130,6 +148,15 @@ def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
                                            begin=window.begin),
                        r.edges, r.depart_time, sc.duration, r.depart_lane, r.depart_pos,
                        sc.signal, sc.cut_in_after, sc.success, window)
+
+
+def _spec_for_bundled_sumocfg(sc: Scenario, net: BundledNet, seed: int) -> EpisodeSpec:
+    """A real-city scenario: its ``.sumocfg`` in its own window (the ego departs once the net has
+    filled), ``net.scale`` of its demand, a random ego route per seed.  The net file is named
+    beside the configuration (SUMO loads it either way) for the closed loop's map."""
+    spec = spec_for_sumocfg(net.sumocfg, seed, sc.duration)
+    return replace(spec, name=sc.name, inputs=replace(spec.inputs, net=net.net, scale=net.scale),
+                   signal=sc.signal, cut_in_after=sc.cut_in_after, success=sc.success)
 
 
 def _cache_dir() -> Path:

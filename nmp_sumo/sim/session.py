@@ -78,10 +78,13 @@ class SumoInputs:
     additional: tuple[Path, ...] = ()
     sumocfg: Path | None = None
     begin: float = 0.0  # [s]
+    scale: float = 1.0  # [-] SUMO's --scale: the share of the demand inserted (1: all of it)
 
     def __post_init__(self) -> None:
         if not self.begin >= 0:
             raise ValueError(f"begin: must be >= 0 [s], got {self.begin}")
+        if not 0 < self.scale < float("inf"):
+            raise ValueError(f"scale: must be a finite number > 0, got {self.scale}")
 
 
 def sumo_args(inputs: SumoInputs, seed: int, cfg: SimConfig) -> list[str]:
@@ -107,6 +110,8 @@ def sumo_args(inputs: SumoInputs, seed: int, cfg: SimConfig) -> list[str]:
         "--ignore-route-errors", "true",
         "--begin", f"{inputs.begin:g}",
     ]
+    if inputs.scale != 1.0:
+        args += ["--scale", f"{inputs.scale:g}"]
     return args + list(cfg.extra_args)
 
 
@@ -163,6 +168,9 @@ class Session:
             self._tls_links[tls] = links
             libsumo.trafficlight.subscribe(tls, [libsumo.TL_RED_YELLOW_GREEN_STATE])
         self._signal_cache: dict[str, tuple[str, tuple[SignalLink, ...]]] = {}
+        self._link_cache: dict[str, list[tuple[str, str, str]]] | None = None
+        self._tls_edges: set[tuple[str, str]] | None = None
+        self._junction_yields: dict[str, bool] = {}
         self.collision_events: list[Collision] = []
         self.vehicle_routes: dict[str, tuple[str, ...]] = {}  # every departed vehicle's route edges
         self._colliding: set[tuple[str, str]] = set()
@@ -226,21 +234,109 @@ class Session:
         """Length [m] of a route along its edges' first lanes (internal lanes excluded)."""
         return float(sum(libsumo.lane.getLength(f"{e}_0") for e in edges))
 
+    def _links(self) -> dict[str, list[tuple[str, str, str]]]:
+        """{edge: [(next edge, direction, link state), ...]} over every lane's connections
+        (direction as in the net: 's', 'l', 'r', 't' for a turnaround ...; state 'M' major,
+        'm' minor, 's' stop, 'G'/'g'/'r' signalised ...), read once."""
+        if self._link_cache is None:
+            out: dict[str, list[tuple[str, str, str]]] = {}
+            for e in libsumo.edge.getIDList():
+                if e.startswith(":"):
+                    continue
+                rows = out.setdefault(e, [])
+                for k in range(libsumo.edge.getLaneNumber(e)):
+                    for link in libsumo.lane.getLinks(f"{e}_{k}"):
+                        rows.append((str(link[0]).rsplit("_", 1)[0], str(link[6]), str(link[5])))
+            self._link_cache = out
+        return self._link_cache
+
+    def is_turnaround(self, a: str, b: str) -> bool:
+        """Whether driving from edge ``a`` onto ``b`` turns around: every connection between them
+        is a turnaround (``dir="t"``), or ``b`` runs between the same two junctions the other way."""
+        dirs = {d for nxt, d, _ in self._links().get(a, ()) if nxt == b}
+        if dirs and dirs <= {"t", "T"}:
+            return True
+        return (libsumo.edge.getFromJunction(b) == libsumo.edge.getToJunction(a)
+                and libsumo.edge.getToJunction(b) == libsumo.edge.getFromJunction(a))
+
+    def junction_kind(self, a: str, b: str) -> str:
+        """What the ego crosses going from edge ``a`` onto ``b``: ``traffic_light`` (a signal
+        controls the connection), ``priority`` (an unsignalised junction where some stream
+        yields: a minor or stop link enters it) or ``''`` (anything else)."""
+        if self._tls_edges is None:
+            self._tls_edges = {(i.rsplit("_", 1)[0], o.rsplit("_", 1)[0])
+                               for links in self._tls_links.values() for _, i, o, _ in links}
+        if (a, b) in self._tls_edges:
+            return "traffic_light"
+        j = libsumo.edge.getToJunction(a)
+        if j not in self._junction_yields:
+            links = self._links()
+            self._junction_yields[j] = any(
+                st in ("m", "s") for e in libsumo.junction.getIncomingEdges(j) if not e.startswith(":")
+                for _, _, st in links.get(e, ()))
+        return "priority" if self._junction_yields[j] else ""
+
+    def route_junctions(self, edges: tuple[str, ...] | list[str],
+                        within: float = float("inf")) -> list[tuple[str, str]]:
+        """The signalised and priority junctions a route crosses: [(junction id, kind)], in
+        order, those reached within ``within`` [s] at the speed limits."""
+        out = []
+        t = 0.0
+        for a, b in zip(edges, edges[1:]):
+            t += libsumo.lane.getLength(f"{a}_0") / max(libsumo.lane.getMaxSpeed(f"{a}_0"), 0.1)
+            if t > within:
+                break
+            kind = self.junction_kind(a, b)
+            if kind:
+                out.append((str(libsumo.edge.getToJunction(a)), kind))
+        return out
+
+    def route_time(self, edges: tuple[str, ...] | list[str]) -> float:
+        """Time [s] to drive a route at its speed limits (first lanes, junctions excluded)."""
+        return float(sum(libsumo.lane.getLength(f"{e}_0") / max(libsumo.lane.getMaxSpeed(f"{e}_0"), 0.1)
+                         for e in edges))
+
+    def ends_in_dead_end(self, edges: tuple[str, ...] | list[str]) -> bool:
+        """Whether the route's last edge leads on only by turning around (a cul-de-sac: SUMO's
+        router and a follower of the route would turn there)."""
+        last = edges[-1]
+        nexts = [nxt for nxt, _, _ in self._links().get(last, ())]
+        return bool(nexts) and all(self.is_turnaround(last, n) for n in nexts)
+
     def random_route(self, rng: np.random.Generator, min_length: float = 300.0,
-                     tries: int = 200) -> tuple[str, ...]:
-        """A random drivable route of at least ``min_length`` [m] (seeded by ``rng``);
-        empty when none was found in ``tries`` draws."""
+                     tries: int = 200, duration: float | None = None) -> tuple[str, ...]:
+        """A random drivable route for the ego (seeded by ``rng``), drawn as SUMO's fastest route
+        between two random edges that a passenger car may use; empty when none was found.
+
+        Never a turnaround (:meth:`is_turnaround`) anywhere along it.  Among the draws, the first
+        that has all of the following wins, else the one with most of them (in this order):
+        where the net has signalised or priority junctions, it crosses one
+        (:meth:`route_junctions`) within ``duration`` [s] at the speed limits; it does not end in
+        a cul-de-sac (:meth:`ends_in_dead_end`); and it is long enough: at least
+        ``min_length`` [m] and, given ``duration``, at least ``duration`` [s] at the speed
+        limits (the longest one found otherwise)."""
         edges = self.drivable_edges()
         if len(edges) < 1:
             return ()
+        within = float("inf") if duration is None else float(duration)
+        any_junction = any(self.junction_kind(a, b) for a in edges
+                           for b in {n for n, _, _ in self._links().get(a, ())})
+        ego_type = self.resolve_vtype("ego")  # as add_ego resolves it
         best: tuple[str, ...] = ()
+        best_key: tuple = ()
         for _ in range(tries):
             a, b = rng.choice(len(edges), size=2, replace=True)  # a single-edge route is a route too
-            r = self.find_route(edges[a], edges[b])
-            if r and self.route_length(r) >= min_length:
+            r = self.find_route(edges[a], edges[b], ego_type)
+            if not r or any(self.is_turnaround(x, y) for x, y in zip(r, r[1:])):
+                continue
+            crosses = bool(self.route_junctions(r, within)) or not any_junction
+            long_enough = self.route_length(r) >= min_length and (
+                duration is None or self.route_time(r) >= duration)
+            key = (crosses, not self.ends_in_dead_end(r), long_enough, self.route_time(r))
+            if key[:3] == (True, True, True):
                 return r
-            if r and self.route_length(r) > (self.route_length(best) if best else 0.0):
-                best = r
+            if not best or key > best_key:
+                best, best_key = r, key
         return best
 
     # --- traffic lights -------------------------------------------------------------------------
