@@ -222,3 +222,46 @@ def test_a_shard_that_fails_while_streaming_leaves_no_file(tmp_path):
     sh = Shard(path, occ.shape)
     assert len(sh) == 2 and (sh.lidar(1) == 1 - occ).all() and (sh.map(0) == mp).all()
     sh.close()
+
+
+def test_manifest_says_which_window_each_episode_ran_in(small):
+    from nmp_sumo.dataset.generate import episode_seed
+    from nmp_sumo.sim.scenarios import spec_for_scenario
+
+    eps = read_manifest(small)["episodes"]
+    assert len(eps) == 2
+    for k, e in sorted(eps.items()):
+        w = e["window"]
+        depart = spec_for_scenario("priority_yield", episode_seed(0, int(k))).depart_time
+        assert (w["begin"], w["end"]) == (0.0, 3600.0)
+        assert w["warmup"] == pytest.approx(depart, abs=1e-6) and w["vehicles_at_depart"] > 0
+
+
+def test_dataset_info_reports_the_vehicles_the_lidar_sees_per_net(dense):
+    ds = open_dataset(dense, "all")
+    seen = [int((ds[i].gt_points > 0).sum()) for i in range(len(ds))]
+    proc = subprocess.run([EXE, "dataset", "info", str(dense)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    s = json.loads(proc.stdout.splitlines()[-1], parse_constant=lambda c: pytest.fail(f"{c} in the JSON"))
+    net = read_manifest(dense)["episodes"]["000000"]["net"]
+    assert s["vehicles_per_sample"] == {net: {"samples": len(ds), "mean": round(float(np.mean(seen)), 3)}}
+    assert np.mean(seen) > 1.0  # the arterial's queues, seen by the LiDAR
+    assert f"  {net}: {np.mean(seen):.2f} ({len(ds)} samples)" in proc.stdout
+    assert "warning" not in proc.stdout
+
+
+def test_dataset_info_warns_of_an_ego_alone(straight_net, tmp_path):
+    """The only other vehicle leaves the 500 m road before the ego departs: every sample is empty."""
+    routes = tmp_path / "lone.rou.xml"
+    routes.write_text('<routes><vType id="car" length="4.5" width="1.8" sigma="0"/>'
+                      '<vehicle id="lone" type="car" depart="0" departSpeed="max"><route edges="E"/></vehicle>'
+                      '</routes>')
+    out = tmp_path / "alone"
+    subprocess.run([EXE, "generate", "--net", str(straight_net), "--routes", str(routes), "--seed", "0",
+                    "--preset", "tiny", "--duration", "6", "--egos", "1", "--stride", "3", "--episodes", "1",
+                    "--workers", "1", "--out", str(out)], check=True, capture_output=True, timeout=300)
+    proc = subprocess.run([EXE, "dataset", "info", str(out)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    (v,) = json.loads(proc.stdout.splitlines()[-1])["vehicles_per_sample"].values()
+    assert v["samples"] >= 3 and v["mean"] == 0.0
+    assert f"warning: {straight_net}: no other vehicle in the LiDAR in any sample" in proc.stdout

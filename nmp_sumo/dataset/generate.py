@@ -5,11 +5,12 @@
 
 Each episode is one job: SUMO runs with human drivers, the log is written, the samples are
 rendered and written as a shard (both atomically), then the parent records the files with their
-checksums in the manifest.  Locally every job runs in its own process (libsumo allows one
-simulation per process), so a crashed or killed worker fails only its episode; with ``--ray`` each
-episode is a Ray task whose files come back to the driver.  Re-running the same command skips
-finished episodes, redoes failed or partial ones, and changes no byte when everything is done;
-the workers die with the command, and a re-run after a kill removes what the killed run left.
+checksums, and the time window the episode ran in, in the manifest.  Locally every job runs in
+its own process (libsumo allows one simulation per process), so a crashed or killed worker fails
+only its episode; with ``--ray`` each episode is a Ray task whose files come back to the driver.
+Re-running the same command skips finished episodes, redoes failed or partial ones, and changes
+no byte when everything is done; the workers die with the command, and a re-run after a kill
+removes what the killed run left.
 
 Exit code 0 when every episode succeeded; 3 when some failed (one line ``error: F of N episodes
 failed; see OUT/manifest.json`` on stderr, the manifest still written); 2 for a user's mistake.
@@ -41,7 +42,7 @@ from nmp_sumo.errors import ArgumentParser, UserError
 from nmp_sumo.jsonio import dumps as json_dumps
 from nmp_sumo.parallel import init_ray, worker_process
 from nmp_sumo.sensors.lidar.sensor import LidarConfig
-from nmp_sumo.sim.log import atomic_write_bytes
+from nmp_sumo.sim.log import atomic_write_bytes, read_log
 from nmp_sumo.sim.nets import nets_root
 from nmp_sumo.sensors.renderer import MAP_CHANNELS, lidar_for_preset
 
@@ -100,6 +101,8 @@ def run_job(job: Job) -> dict:
             return rec
         rec.update(status="ok", samples=count, net=_portable(net),
                    files={"log": file_record(log_path, out), "shard": file_record(shard_path, out)})
+        # the time window the episode ran in: begin, end [s], warm-up [s], vehicles at the ego's departure
+        rec["window"] = read_log(log_path).meta["episode"]["window"]
     except UserError as e:
         rec["reason"] = str(e)
     except Exception as e:  # any other failure of this episode ends only this episode
