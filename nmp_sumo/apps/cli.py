@@ -1,7 +1,7 @@
 """The ``nmp-sumo`` command line.
 
 Each subcommand's work lives in a module of the package; this file only parses and dispatches.
-A :class:`nmp_sumo.errors.UserError`, a ``ValueError`` from a config, or a bad argument becomes a
+A :class:`nmp_sumo.errors.UserError`, a ``ValueError`` from a config's field check, or a bad argument becomes a
 one-line ``error: ...`` and exit code 2, never a traceback.
 """
 
@@ -143,6 +143,15 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _from_config_check(e: ValueError) -> bool:
+    """The ValueError was raised by a config's field check (a frozen dataclass's
+    ``__post_init__``, which names the field): a user's value, not a bug."""
+    tb = e.__traceback__
+    while tb is not None and tb.tb_next is not None:
+        tb = tb.tb_next
+    return tb is not None and tb.tb_frame.f_code.co_name == "__post_init__"
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
@@ -154,7 +163,12 @@ def main(argv: list[str] | None = None) -> int:
         args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
-    except (UserError, ValueError) as e:
+    except UserError as e:
+        print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
+    except ValueError as e:
+        if not _from_config_check(e):  # an internal bug: its traceback, not a user's one-liner
+            raise
         print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

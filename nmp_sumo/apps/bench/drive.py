@@ -5,8 +5,9 @@ step + state read-out + the planner at 10 Hz + tracking), measured on ``--scenar
 ``traffic_light``, seed 1) after the ego's insertion (the traffic warm-up is not timed).  The
 planners timed: ``acc``, ``pdm``, the SUMO driver ``sumo`` (no planner: the simulation's own
 cost), ``nmp`` exactly as ``nmp-sumo drive --planner nmp`` runs it: the shipped cpu-preset
-checkpoint (random cpu-preset weights if the package has none: the network's time does not depend
-on them, though the collision guard's does a little, as random weights detect almost nothing),
+checkpoint (a missing or modified one is a one-line error; ``--random-weights`` times random
+cpu-preset weights instead: the network's time does not depend on them, though the collision
+guard's does a little, as random weights detect almost nothing),
 10,000 candidates per plan, one thread, the collision guard on; and ``nmp_no_guard``, the same
 with ``--no-guard`` (the paper's argmin alone), so the guard's cost is read off side by side.  The
 LiDAR sweep and map raster of every step are part of the cost.  JSON field ``realtime_factor``:
@@ -27,21 +28,12 @@ from nmp_sumo.sim.scenarios import spec_for_scenario
 PLANNERS = ("sumo", "acc", "pdm", "nmp", "nmp_no_guard")
 
 
-def _shipped_available() -> bool:
-    from nmp_sumo.model.shipped import shipped_checkpoint
-
-    try:
-        shipped_checkpoint()
-    except Exception:  # noqa: BLE001 - a missing or mismatched file: time random weights instead
-        return False
-    return True
-
-
-def _time_one(name: str, scenario: str, seed: int, steps: int, replan_hz: float) -> dict:
+def _time_one(name: str, scenario: str, seed: int, steps: int, replan_hz: float,
+              random_weights: bool = False) -> dict:
     spec = spec_for_scenario(scenario, seed)
     vm = load_vector_map(spec.inputs.net)
     guard = None if name != "nmp_no_guard" else False
-    if name.startswith("nmp") and not _shipped_available():  # random cpu-preset weights
+    if name.startswith("nmp") and random_weights:  # random cpu-preset weights, asked for
         import torch
 
         from nmp_sumo.config import get_preset
@@ -84,11 +76,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--replan-hz", type=float, default=10.0)
     p.add_argument("--planners", default=",".join(PLANNERS), help="comma-separated")
     p.add_argument("--json", action="store_true", help="print only the JSON line")
+    p.add_argument("--random-weights", action="store_true",
+                   help="time nmp with random cpu-preset weights instead of the shipped checkpoint")
     a = p.parse_args(argv)
     for name in a.planners.split(","):
         if name not in PLANNERS:
             p.error(f"--planners: unknown planner {name!r}, expected some of {', '.join(PLANNERS)}")
-    rows = {name: _time_one(name, a.scenario, a.seed, a.steps, a.replan_hz) for name in a.planners.split(",")}
+    rows = {name: _time_one(name, a.scenario, a.seed, a.steps, a.replan_hz, a.random_weights)
+            for name in a.planners.split(",")}
     res = {"realtime_factor": {k: round(v["realtime_factor"], 2) for k, v in rows.items()},
            "plan_ms": {k: v["plan_ms"] for k, v in rows.items()},
            "scenario": a.scenario, "seed": a.seed, "steps": a.steps, "replan_hz": a.replan_hz}
