@@ -69,3 +69,14 @@ def test_city_episode_has_traffic_and_a_route_through_a_junction(name, tmp_path)
     assert others.sum() > 2 * log.df["is_ego"].sum()  # real traffic around the ego
     if name == "real_bologna":  # the city's own types run, not the bundled mix
         assert set(log.df.loc[others, "vtype"]) - {"nmp_car", "nmp_van", "nmp_truck", "nmp_bus"}
+
+
+def test_bundled_inputs_of_a_city_are_its_sumocfg_at_its_scale_and_of_a_drawn_net_its_files():
+    from nmp_sumo.sim.scenarios import bundled_inputs
+
+    h = get_net("hamburg_tavf")
+    i = bundled_inputs(h)
+    assert (i.sumocfg, i.net, i.scale, i.routes) == (h.sumocfg, h.net, 0.5, ())
+    assert i.additional[:-1] == h.additional and i.additional[-1].name == "vtypes.add.xml"
+    g = get_net("grid_town")
+    assert bundled_inputs(g) == type(i)(net=g.net, routes=g.routes, additional=g.additional)

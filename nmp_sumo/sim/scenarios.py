@@ -150,6 +150,16 @@ def spec_for_scenario(name: str, seed: int) -> EpisodeSpec:
                        sc.signal, sc.cut_in_after, sc.success, window)
 
 
+def bundled_inputs(net: BundledNet) -> SumoInputs:
+    """What SUMO loads for bundled net ``net`` from t = 0: its net, demand and additional files,
+    or, for a real city, its ``.sumocfg`` (its additional files, then the bundled types) at its
+    share of the demand."""
+    if net.sumocfg is None:
+        return SumoInputs(net=net.net, routes=net.routes, additional=net.additional)
+    return SumoInputs(net=net.net, sumocfg=net.sumocfg, additional=net.additional + (vtypes_file(),),
+                      scale=net.scale)
+
+
 def _spec_for_bundled_sumocfg(sc: Scenario, net: BundledNet, seed: int) -> EpisodeSpec:
     """A real-city scenario: its ``.sumocfg`` in its own window (the ego departs once the net has
     filled), ``net.scale`` of its demand, a random ego route per seed.  The net file is named
