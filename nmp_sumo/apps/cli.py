@@ -1,8 +1,9 @@
 """The ``nmp-sumo`` command line.
 
 Each subcommand's work lives in a module of the package; this file only parses and dispatches.
-A :class:`nmp_sumo.errors.UserError`, a ``ValueError`` from a config's field check, or a bad argument becomes a
-one-line ``error: ...`` and exit code 2, never a traceback.
+A :class:`nmp_sumo.errors.UserError`, a ``ValueError`` from a config's field check, an OS fault
+(a full disk, an output path under a file) or a bad argument becomes a one-line ``error: ...``
+and exit code 2, never a traceback.
 """
 
 from __future__ import annotations
@@ -143,6 +144,14 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def os_error_line(e: OSError) -> str:
+    """One line for an OS fault: the path and what the system said (``/a/b: No space left on
+    device``), or, where the error names no path, its own text."""
+    what = e.strerror or " ".join(str(e).split())
+    paths = [p for p in (e.filename, e.filename2) if p]
+    return f"{' -> '.join(str(p) for p in paths)}: {what}" if paths else what
+
+
 def _from_config_check(e: ValueError) -> bool:
     """The ValueError was raised by a config's field check (a frozen dataclass's
     ``__post_init__``, which names the field): a user's value, not a bug."""
@@ -170,6 +179,9 @@ def main(argv: list[str] | None = None) -> int:
         if not _from_config_check(e):  # an internal bug: its traceback, not a user's one-liner
             raise
         print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
+    except OSError as e:  # the machine's fault, not the code's: a full disk, a path under a file
+        print(f"error: {os_error_line(e)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
