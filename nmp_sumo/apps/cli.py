@@ -14,7 +14,7 @@ import json
 import sys
 from pathlib import Path
 
-from nmp_sumo.errors import ArgumentParser as _Parser, UserError
+from nmp_sumo.errors import ArgumentParser as _Parser, SEED_MAX, UserError, int_in
 
 # benchmark name -> module with main(argv) -> int
 BENCHES = {
@@ -122,8 +122,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("simulate", help="run one episode and write its world-state log (Parquet)")
     _add_source(s)
-    s.add_argument("--seed", type=int, required=True, help="integer seed (SUMO and every random choice)")
-    s.add_argument("--steps", type=int, default=None, help="steps after the ego departs (default: the scenario's duration)")
+    s.add_argument("--seed", type=int_in(0, SEED_MAX), required=True, help="integer seed (SUMO and every random choice)")
+    s.add_argument("--steps", type=int_in(1, 10**7), default=None, help="steps after the ego departs (default: the scenario's duration)")
     s.add_argument("--ego-mode", choices=("human", "external"), default="human")
     s.add_argument("--log", required=True, help="output .parquet (written atomically)")
     s.set_defaults(func=_cmd_simulate)

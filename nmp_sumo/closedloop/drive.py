@@ -29,7 +29,7 @@ from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_guard, c
 from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_reference, check_outputs,
                                        default_workers, load_episodes, partial_path, resume_partial,
                                        run_local, run_ray, write_outputs)
-from nmp_sumo.errors import ArgumentParser as _Parser, UserError
+from nmp_sumo.errors import ArgumentParser as _Parser, MAX_EPISODES, SEED_MAX, UserError, int_in
 from nmp_sumo.jsonio import dumps as json_dumps
 
 # exit code when the run finished but some episode failed (its summary and tables are written)
@@ -48,11 +48,11 @@ def build_parser() -> argparse.ArgumentParser:
                      help="a .sumocfg with its own window, demand and types (repeatable; each is a suite "
                           "named after its file)")
     p.add_argument("--routes", help="demand for --net (default: random demand)")
-    p.add_argument("--episodes", type=int, required=True, help="episodes (seeds) per suite")
-    p.add_argument("--seed", type=int, required=True, help="first seed")
+    p.add_argument("--episodes", type=int_in(1, MAX_EPISODES), required=True, help="episodes (seeds) per suite")
+    p.add_argument("--seed", type=int_in(0, SEED_MAX), required=True, help="first seed")
     p.add_argument("--out", required=True, help="output folder")
     par = p.add_mutually_exclusive_group()
-    par.add_argument("--workers", type=int, default=None, help="local worker processes (default: CPU count)")
+    par.add_argument("--workers", type=int_in(1, 1024), default=None, help="local worker processes (default: CPU count)")
     par.add_argument("--ray", metavar="ADDRESS", help="run the episodes on this Ray cluster ('auto' for the local one)")
     p.add_argument("--video", action="store_true", help="MP4 of each suite's first episode")
     p.add_argument("--commitment", type=float, default=None, metavar="W",
@@ -62,7 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-guard", action="store_true",
                    help="nmp without its collision guard: the argmin of the learned cost alone, as in the "
                         "paper (default: samples that hit the model's own forecast detections lose)")
-    p.add_argument("--steps", type=int, default=None, help="steps per episode (default: the scenario's duration)")
+    p.add_argument("--steps", type=int_in(1, 10**7), default=None, help="steps per episode (default: the scenario's duration)")
     p.add_argument("--no-reference", action="store_true",
                    help="skip the SUMO-driver reference episodes (progress_vs_sumo stays empty)")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
@@ -141,6 +141,8 @@ def _main(a: argparse.Namespace) -> int:
         raise UserError("--routes goes with --net")
     suites = _suites(a)
     out = Path(a.out)
+    if a.seed + a.episodes - 1 > SEED_MAX:
+        raise UserError(f"--seed: the last seed {a.seed} + {a.episodes} - 1 is beyond SUMO's {SEED_MAX}")
     seeds = [a.seed + k for k in range(a.episodes)]
     jobs = [su.job(a.planner, a.checkpoint, s, a, a.commitment, guard) for su in suites for s in seeds]
     # an unreadable summary or episode file fails now, not after the episodes have run

@@ -38,7 +38,7 @@ from nmp_sumo.config import get_preset
 from nmp_sumo.dataset.build import DatasetConfig, resolve_source, run_and_sample
 from nmp_sumo.dataset.store import (FORMAT_VERSION, episode_name, file_record, read_manifest, sha256_file,
                                     write_manifest)
-from nmp_sumo.errors import ArgumentParser, UserError
+from nmp_sumo.errors import ArgumentParser, MAX_EPISODES, SEED_MAX, UserError, int_in
 from nmp_sumo.jsonio import dumps as json_dumps
 from nmp_sumo.parallel import init_ray, worker_process
 from nmp_sumo.sensors.lidar.sensor import LidarConfig
@@ -301,17 +301,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--net", action="append", default=[], help="any SUMO net (repeatable)")
     p.add_argument("--sumocfg", action="append", default=[], help="a .sumocfg (repeatable)")
     p.add_argument("--routes", default=None, help="demand for --net (default: random trips)")
-    p.add_argument("--episodes", type=int, required=True)
-    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--episodes", type=int_in(1, MAX_EPISODES), required=True, help="episodes per source")
+    p.add_argument("--seed", type=int_in(0, SEED_MAX), required=True)
     p.add_argument("--out", required=True, help="dataset directory")
     p.add_argument("--preset", default="cpu", help="paper | cpu | tiny (grid, sweeps, sensor)")
     p.add_argument("--split", default="auto", choices=("auto",) + SPLITS,
                    help="auto: 80/10/10 by episode; or put every episode in one split")
     p.add_argument("--duration", type=float, default=DatasetConfig.duration, help="[s] per episode")
-    p.add_argument("--stride", type=int, default=DatasetConfig.stride, help="[steps] between samples of an ego")
-    p.add_argument("--egos", type=int, default=DatasetConfig.egos, help="egos per episode")
+    p.add_argument("--stride", type=int_in(1, 10**6), default=DatasetConfig.stride, help="[steps] between samples of an ego")
+    p.add_argument("--egos", type=int_in(1, 1000), default=DatasetConfig.egos, help="egos per episode")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, default=max(1, (os.cpu_count() or 2) // 1),
+    g.add_argument("--workers", type=int_in(1, 1024), default=max(1, (os.cpu_count() or 2) // 1),
                    help="local processes (one SUMO each)")
     g.add_argument("--ray", default=None, metavar="ADDRESS", help="'local', 'auto' or a Ray address")
     return p
