@@ -554,7 +554,7 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     header = (f"`nmp-sumo eval {' '.join(argv if argv is not None else [])}`  \n"
               f"data `{args.data}` split `{args.split}`; sampler {cfg.plan_samples} candidates, "
-              f"seed {cfg.seed}.  Definitions: README, section Open-loop evaluation.")
+              f"seed {cfg.seed}.  Definitions: docs/reference.md, section Open-loop metrics.")
     path = write_report(out, methods, res, ds.time.plan_times, header)
     nfig = draw_figures(out, ds, methods, pick_figures(res["tagged"], res["num_samples"], cfg.figures), cfg)
     print(f"{res['num_samples']} samples; tables in {path}; {nfig} figures in {out / 'figures'}")

@@ -1,4 +1,4 @@
-"""Planning metrics (Table 3), defined once here (and in the README).
+"""Planning metrics (Table 3), defined once here (and in docs/reference.md, Open-loop metrics).
 
 For each plan -- ``T`` ego positions ``(T, 2)`` [m] in the current ego frame at the output times
 ``0, 0.5, ..., 3.0`` s, the first at the ego's pose:
