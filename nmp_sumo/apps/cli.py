@@ -33,6 +33,7 @@ _DELEGATED_MODULES = (
     ("train", "nmp_sumo.training.cli", "train NMP (or a learned baseline) on a dataset"),
     ("eval", "nmp_sumo.evaluation.openloop", "open-loop evaluation: the paper's tables and figures"),
     ("drive", "nmp_sumo.closedloop.drive", "closed loop: a planner drives the ego in SUMO traffic"),
+    ("compare", "nmp_sumo.closedloop.compare", "two planners' closed-loop runs, paired by seed, with intervals"),
     ("render", "nmp_sumo.apps.render", "draw a logged frame: map, LiDAR, actors, route (PNG)"),
     ("demo", "nmp_sumo.apps.demo", "the main job end to end on the bundled defaults"),
 )

@@ -37,6 +37,7 @@ from multiprocessing.connection import wait
 from pathlib import Path
 from typing import Callable
 
+from nmp_sumo.closedloop.stats import CI_METRICS, bootstrap_ci, stable_seed
 from nmp_sumo.errors import UserError
 from nmp_sumo.jsonio import dumps as json_dumps
 from nmp_sumo.parallel import init_ray, worker_process
@@ -246,6 +247,10 @@ def aggregate(results: list[dict]) -> dict:
                     row[key] = int(sum(vals))
                 else:
                     row[key] = round(sum(vals) / len(vals), 4) if vals else None
+        for key in CI_METRICS:  # the 95 % bootstrap interval of the mean per episode
+            vals = [float(m[key]) for m in ok if m.get(key) is not None and not _nan(m[key])]
+            ci = bootstrap_ci(vals, stable_seed(planner, suite, key))
+            row[f"{key}_ci95"] = None if ci is None else [round(ci[0], 4), round(ci[1], 4)]
         row["failure_reasons"] = sorted({r.get("reason", "") for r in rs if r.get("status") != "ok"})[:5]
         # episodes with no other vehicle around the ego at any step (episode lines that predate
         # the count are not counted)
@@ -294,7 +299,8 @@ def tables(summary: dict) -> tuple[str, str]:
     md = []
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["suite", "planner"] + [k for k, _, _ in COLUMNS])
+    w.writerow(["suite", "planner"] + [k for k, _, _ in COLUMNS]
+               + [f"{k}_ci95_{e}" for k in CI_METRICS for e in ("lo", "hi")])
     for suite in suites:
         md.append(f"### {suite}\n")
         md.append("| planner | " + " | ".join(h for _, _, h in COLUMNS) + " |")
@@ -303,9 +309,10 @@ def tables(summary: dict) -> tuple[str, str]:
             row = summary[planner].get(suite)
             if row is None:
                 continue
-            cells = [_fmt(row.get(k)) for k, _, _ in COLUMNS]
+            cells = [_fmt(row.get(k)) + _fmt_ci(row.get(f"{k}_ci95"), k) for k, _, _ in COLUMNS]
             md.append(f"| {planner} | " + " | ".join(cells) + " |")
-            w.writerow([suite, planner] + [row.get(k) for k, _, _ in COLUMNS])
+            w.writerow([suite, planner] + [row.get(k) for k, _, _ in COLUMNS]
+                       + [v for k in CI_METRICS for v in (row.get(f"{k}_ci95") or [None, None])])
         warnings = [_alone_warning(planner, summary[planner][suite]) for planner in sorted(summary)
                     if summary[planner].get(suite, {}).get("alone_seeds")]
         if warnings:
@@ -323,6 +330,13 @@ def _alone_warning(planner: str, row: dict) -> str:
             f"vehicle within the BEV grid around the ego for their whole length "
             f"({'seed' if len(seeds) == 1 else 'seeds'} {shown}): an ego alone, scored without "
             f"traffic; check the scenario's time window and demand")
+
+
+def _fmt_ci(ci, key: str) -> str:
+    """`` [lo, hi]`` after a suite mean (the per-episode mean for a summed count), or nothing."""
+    if not ci:
+        return ""
+    return f" [{_fmt(float(ci[0]))}, {_fmt(float(ci[1]))}]" + ("/ep" if key in ("collisions", "collisions_at_fault") else "")
 
 
 def _fmt(v) -> str:
