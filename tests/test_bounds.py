@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import pytest
+from cli_checks import assert_one_line_error
 
 EXE = str(Path(sys.executable).parent / "nmp-sumo")
 GEN = ["generate", "--scenario", "priority_yield", "--preset", "tiny", "--out", "{tmp}/d"]
@@ -33,8 +34,6 @@ def test_out_of_range_is_one_line_before_any_work(tmp_path, args, word):
     t0 = time.perf_counter()
     proc = subprocess.run([EXE, *[a.format(tmp=tmp_path) for a in args]], capture_output=True, text=True,
                           timeout=120)
-    assert proc.returncode == 2, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: ") and word in lines[0], proc.stderr
+    assert_one_line_error(proc, word)
     assert time.perf_counter() - t0 < 60  # refused up front, not after a run
     assert not any(tmp_path.iterdir())  # nothing written

@@ -9,27 +9,20 @@ import sys
 from pathlib import Path
 
 import pytest
+from cli_checks import assert_one_line_error
 
 EXE = str(Path(sys.executable).parent / "nmp-sumo")
 SIM = [EXE, "simulate", "--scenario", "priority_yield", "--seed", "0", "--steps", "30"]
 
 
-def _one_line(proc, *words):
-    assert proc.returncode == 2, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
-
-
 def test_an_output_path_under_a_file_or_that_is_a_folder(tmp_path):
     f = tmp_path / "file"
     f.write_text("x")
-    _one_line(subprocess.run([*SIM, "--log", str(f / "a.parquet")], capture_output=True, text=True),
+    assert_one_line_error(subprocess.run([*SIM, "--log", str(f / "a.parquet")], capture_output=True, text=True),
               str(f))
     d = tmp_path / "log.parquet"
     d.mkdir()
-    _one_line(subprocess.run([*SIM, "--log", str(d)], capture_output=True, text=True), str(d), "directory")
+    assert_one_line_error(subprocess.run([*SIM, "--log", str(d)], capture_output=True, text=True), str(d), "directory")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "log.parquet"]  # no temp left
 
 
@@ -49,5 +42,5 @@ def full_disk(tmp_path):
 def test_a_full_disk_is_one_line_and_leaves_nothing(full_disk):
     (full_disk / "filler").write_bytes(b"\0" * 60_000)  # leave a few kB
     proc = subprocess.run([*SIM, "--log", str(full_disk / "a.parquet")], capture_output=True, text=True)
-    _one_line(proc, "No space left on device")
+    assert_one_line_error(proc, "No space left on device")
     assert sorted(p.name for p in full_disk.iterdir()) == ["filler"]
