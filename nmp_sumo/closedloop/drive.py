@@ -42,7 +42,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", help="trained checkpoint (learned planners)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--scenario", help="one shipped scenario")
-    src.add_argument("--suite", help=f"'all' or comma-separated names among {', '.join(SUITES)}")
+    src.add_argument("--suite", help=f"'all', 'real_city' (the bundled real-city scenarios) or "
+                                     f"comma-separated names among {', '.join(SUITES)} and the scenarios")
     src.add_argument("--net", help="any SUMO .net.xml[.gz] (the suite is named after the file)")
     src.add_argument("--sumocfg", action="append",
                      help="a .sumocfg with its own window, demand and types (repeatable; each is a suite "
@@ -112,7 +113,9 @@ def _suites(a: argparse.Namespace) -> list[Suite]:
         names = [a.scenario]
     else:
         names = list(SUITES) if a.suite == "all" else [s.strip() for s in a.suite.split(",") if s.strip()]
-    from nmp_sumo.sim.scenarios import get_scenario
+    from nmp_sumo.sim.scenarios import REAL_CITY, get_scenario
+
+    names = [n for s in names for n in (REAL_CITY if s == "real_city" else (s,))]
 
     for n in names:
         get_scenario(n)  # a one-line UserError for an unknown name

@@ -126,7 +126,8 @@ def _run_job(job: Job) -> dict:
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
            "terminated": ep.terminated, "checkpoint": job.checkpoint, "commitment": job.commitment,
-           "guard": job.guard, "window": ep.window}
+           "guard": job.guard, "window": ep.window, "route_junctions": list(ep.route_junctions),
+           "ego_route": list(ep.ego_route)}
     if ep.status != "ok":
         out["status"] = "failed"
         return out

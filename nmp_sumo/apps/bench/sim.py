@@ -14,6 +14,7 @@ import time
 
 from nmp_sumo.errors import ArgumentParser
 from nmp_sumo.sim.nets import get_net
+from nmp_sumo.sim.scenarios import bundled_inputs
 from nmp_sumo.sim.session import Session, SimConfig, SumoInputs, bare_stepping
 
 
@@ -38,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--json", action="store_true", help="print only the JSON line")
     a = p.parse_args(argv)
     net = get_net(a.net)
-    inputs = SumoInputs(net=net.net, routes=net.routes, additional=net.additional)
+    inputs = bundled_inputs(net)
     cfg = SimConfig()
     warm = int(round(a.warmup / cfg.step_length))
     bare, sess, veh = [], [], []
