@@ -43,3 +43,26 @@ def test_a_drive_job_reports_a_sumo_failure_instead_of_raising(sumo_fails_after)
     sumo_fails_after(1250)
     r = run_job(Job("acc", None, "priority_yield", 0, steps=300))
     assert r["status"] != "ok" and "injected" in r["reason"]
+
+
+def test_only_sumos_own_answer_means_no_route_or_no_signal(monkeypatch):
+    """find_route / next_signal map libsumo's TraCIException to "none"; any other failure is a
+    SimulationError with its message, not a silent "no route"."""
+    from nmp_sumo.sim.session import Session, SimulationError
+
+    def traci(*a, **kw):
+        raise libsumo.TraCIException("Unknown from-edge 'x'")
+
+    def broken(*a, **kw):
+        raise RuntimeError("connection reset")
+
+    monkeypatch.setattr(session_mod.libsumo.simulation, "findRoute", traci)
+    monkeypatch.setattr(session_mod.libsumo.vehicle, "getNextTLS", traci)
+    assert Session.find_route(None, "x", "y") == ()
+    assert Session.next_signal(None, "v") is None
+    monkeypatch.setattr(session_mod.libsumo.simulation, "findRoute", broken)
+    monkeypatch.setattr(session_mod.libsumo.vehicle, "getNextTLS", broken)
+    with pytest.raises(SimulationError, match="connection reset"):
+        Session.find_route(None, "x", "y")
+    with pytest.raises(SimulationError, match="connection reset"):
+        Session.next_signal(None, "v")

@@ -226,8 +226,10 @@ class Session:
         """SUMO's fastest route between two edges (empty when there is none)."""
         try:
             r = libsumo.simulation.findRoute(from_edge, to_edge, vType=vtype)
-        except Exception:
+        except libsumo.TraCIException:  # SUMO's answer for an edge it cannot route from or to
             return ()
+        except Exception as e:  # anything else is SUMO failing, not "no route"
+            raise SimulationError(f"SUMO failed finding a route {from_edge} -> {to_edge}: {_one_line(e)}") from None
         return tuple(r.edges)
 
     def route_length(self, edges: tuple[str, ...] | list[str]) -> float:
@@ -345,8 +347,10 @@ class Session:
         """The next traffic light on ``vid``'s route: (tls id, link index, distance [m], state)."""
         try:
             nxt = libsumo.vehicle.getNextTLS(vid)
-        except Exception:
+        except libsumo.TraCIException:  # SUMO's answer for a vehicle it does not know (any more)
             return None
+        except Exception as e:  # anything else is SUMO failing, not "no signal"
+            raise SimulationError(f"SUMO failed reading the next signal of {vid}: {_one_line(e)}") from None
         return tuple(nxt[0]) if nxt else None
 
     def signal_phases(self, tls: str) -> list[tuple[str, float]]:
