@@ -66,3 +66,19 @@ def test_only_sumos_own_answer_means_no_route_or_no_signal(monkeypatch):
         Session.find_route(None, "x", "y")
     with pytest.raises(SimulationError, match="connection reset"):
         Session.next_signal(None, "v")
+
+
+def test_simulate_of_routes_with_unknown_edges_is_a_users_one_line_error(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from cli_checks import assert_one_line_error
+
+    routes = tmp_path / "bad.rou.xml"
+    routes.write_text('<routes><vehicle id="v0" depart="0"><route edges="no_such_edge other"/></vehicle></routes>')
+    net = Path(__file__).resolve().parents[1] / "sumo_nets" / "priority_junction" / "priority_junction.net.xml"
+    proc = subprocess.run([str(Path(sys.executable).parent / "nmp-sumo"), "simulate", "--net", str(net),
+                           "--routes", str(routes), "--seed", "0", "--steps", "5", "--log", str(tmp_path / "a.parquet")],
+                          capture_output=True, text=True, timeout=300)
+    assert_one_line_error(proc, str(routes), "no_such_edge")

@@ -97,6 +97,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         raise UserError("--routes goes with --net")
     spec = _spec_from_args(args)
     res = run_episode(spec, args.seed, Path(args.log), ego_mode=args.ego_mode, steps=args.steps)
+    users = args.routes or args.sumocfg or args.net  # the user's own files (not a bundled scenario)
+    if res.status != "ok" and users and res.reason.startswith("SUMO could not start"):
+        raise UserError(f"{users}: {res.reason}")  # SUMO refused the user's files: their mistake
     print(json.dumps(res.summary()))
     if res.status != "ok":
         print(f"episode failed: {res.reason}", file=sys.stderr)
