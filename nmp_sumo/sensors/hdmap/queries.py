@@ -255,13 +255,7 @@ class MapQueries:
             out[qi[ok]] = True
         rest = np.nonzero(~out)[0]
         if len(rest):
-            qi, ji = self._junction_grid.pairs(p[rest], 0.0)
-            bx = self._junction_box[ji]
-            q = p[rest][qi]
-            inb = (q[:, 0] >= bx[:, 0]) & (q[:, 0] <= bx[:, 2]) & (q[:, 1] >= bx[:, 1]) & (q[:, 1] <= bx[:, 3])
-            qi, ji = qi[inb], ji[inb]
-            if len(qi):
-                out[rest[qi[self._inside_junction(p[rest][qi], ji)]]] = True
+            out[rest] = self.points_in_junction(p[rest])
         return out
 
     def points_in_junction(self, pts: np.ndarray) -> np.ndarray:
