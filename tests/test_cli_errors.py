@@ -109,6 +109,21 @@ def test_atomic_write_leaves_no_half_file(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_atomic_write_text_replaces_whole_files_only(tmp_path):
+    from nmp_sumo.fileio import atomic_write_text
+
+    target = tmp_path / "results.json"
+    atomic_write_text(target, '{"a": 1}\n')
+    atomic_write_text(target, "é\n")
+    assert target.read_bytes() == "é\n".encode()
+    assert [p.name for p in tmp_path.iterdir()] == ["results.json"]
+    folder = tmp_path / "a_folder"
+    folder.mkdir()
+    with pytest.raises(IsADirectoryError):
+        atomic_write_text(folder, "x")  # the rename onto a folder fails: no temp file is left
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_folder", "results.json"]
+
+
 @pytest.mark.parametrize("setting, needle", [("loss.cls_loss=hinge", "cls_loss"),
                                              ("det_threshold=1.5", "det_threshold"),
                                              ("trainable=perception_heads", "detection_only"),

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from nmp_sumo import jsonio
 from nmp_sumo.errors import ArgumentParser, UserError
+from nmp_sumo.fileio import atomic_write_text
 
 
 @dataclass(frozen=True)
@@ -121,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
         "closed_loop_table": str(drive_out / "results.md"), "closed_loop_json": str(drive_out / "summary.json"),
         "open_loop_tables": str(ol / "tables.md"), "videos": videos, "figures": figures,
         "checkpoint": str(ckpt), "minutes": round((time.time() - t_start) / 60, 1)}
-    (out / "summary.json").write_text(jsonio.dumps(summary, indent=1) + "\n")
+    atomic_write_text(out / "summary.json", jsonio.dumps(summary, indent=1) + "\n")
     print("\n== demo done in {:.1f} min".format(summary["minutes"]))
     for k, v in summary.items():
         print(f"  {k}: {v}")

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -39,6 +38,7 @@ from nmp_sumo.model.baselines.manual_cost import ManualCostConfig, fill_boxes, p
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo import jsonio
 from nmp_sumo.errors import UserError
+from nmp_sumo.fileio import atomic_write_text
 from nmp_sumo.settings import apply_overrides, write_config
 from nmp_sumo.evaluation import report as rp
 from nmp_sumo.evaluation.detection import DetectionAccumulator, OrientationAccumulator
@@ -433,12 +433,12 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
     out.mkdir(parents=True, exist_ok=True)
     tables = build_tables(methods, plan_times)
     n = res["num_samples"]
-    md = [f"# Open-loop evaluation", "", header, "",
+    md = ["# Open-loop evaluation", "", header, "",
           f"Samples evaluated: **{n}**" + ("  (EMPTY SPLIT: every cell is marked —)" if n == 0 else ""),
           ""]
     for name, t in tables:
         md.append(t.markdown())
-        (out / f"{name}.csv").write_text(t.csv())
+        atomic_write_text(out / f"{name}.csv", t.csv())
     contrast = [(m, m.cost_contrast.result()) for m in methods if m.cost_contrast is not None]
     if contrast:
         ts = [t for t in contrast[0][1] if t in (1.0, 2.0, 3.0)]
@@ -467,9 +467,7 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
                 "— | — | — | — |" if op is None else
                 f"{op['threshold']:.3f} | {op['precision']:.3f} | {op['recall']:.3f} | {op['f1']:.3f} |"))
         md.append("")
-    tmp = out / "tables.md.tmp"
-    tmp.write_text("\n".join(md))
-    os.replace(tmp, out / "tables.md")
+    atomic_write_text(out / "tables.md", "\n".join(md))
     raw = {"num_samples": n, "methods": {}}
     for m in methods:
         raw["methods"][m.name] = {
@@ -482,7 +480,7 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
             "failed_plans": m.failures,
             "det_threshold": m.cfg.det_threshold if m.cfg is not None else None,
             "operating_point": op_of.get(id(m))}
-    (out / "results.json").write_text(jsonio.dumps(raw, indent=1))
+    atomic_write_text(out / "results.json", jsonio.dumps(raw, indent=1))
     return out / "tables.md"
 
 
