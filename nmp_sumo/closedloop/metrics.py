@@ -35,10 +35,11 @@ more lanes (changing lanes, straddling a lane line, or inside a junction where t
 connectors overlap), else not.  These are nuPlan's tests in nuPlan's order (``get_collision_type``:
 stopped ego, stopped track, ``is_agent_behind`` from the rear axle, front-bumper line, lateral).
 
-**Yield rule** (the computation is :mod:`nmp_sumo.dataset.yield_rule`; this module finds the
-conflicts): at each yielding entry, a vehicle has priority when it is on an internal lane of the
-same junction (already inside), or when the link it takes through that junction (the one of the
-first internal lane it is logged on) is major at the ego's entry — unsignalised ``M``/``O``, or a
+**Yield rule** (the computation is :mod:`nmp_sumo.dataset.yield_rule`; the conflict finding is
+:mod:`nmp_sumo.dataset.conflicts`, shared with the yield term of the planning loss's gamma): at
+each yielding entry, a vehicle has priority when it is on an internal lane of the same junction
+(already inside), or when the link it takes through that junction (the one of the first internal
+lane it is logged on) is major at the ego's entry — unsignalised ``M``/``O``, or a
 signalised link that shows protected green ``G``; vehicles from the ego's own edge are not
 crossing traffic.  Candidates are the vehicles inside the junction at the entry and those that
 enter it up to ``ENCOUNTER_HORIZON`` = 5 s after the ego has left it (SUMO's SSM device keeps an
@@ -62,12 +63,12 @@ import numpy as np
 
 from nmp_sumo.config import GridConfig, get_preset
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
-from nmp_sumo.dataset.yield_rule import (ConflictTrack, Encounter, YieldRuleConfig, arclength_on_path,
-                                         conflict_area, encounter, is_failure)
-from nmp_sumo.sensors.hdmap.polyline import polyline_length, segments_intersect
+from nmp_sumo.dataset.conflicts import (connection_lanes, connection_path, junction_entries, link_of,
+                                        link_state, must_yield, priority_vehicles, signal_states, track)
+from nmp_sumo.dataset.yield_rule import Encounter, YieldRuleConfig, conflict_area, encounter, is_failure
+from nmp_sumo.sensors.hdmap.polyline import segments_intersect
 from nmp_sumo.sensors.hdmap.queries import RED_STATES, MapQueries
-from nmp_sumo.sensors.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
-from nmp_sumo.planning.route import junction_of, via_chain
+from nmp_sumo.sensors.hdmap.vector import VectorMap
 from nmp_sumo.sim.state import Collision, WorldState
 
 STOPPED_SPEED = 0.05  # [m/s] nuPlan's stopped threshold
@@ -247,9 +248,9 @@ def red_light_violations(states, queries: MapQueries, look_ahead: int = 100) -> 
         via = next((ln for ln in lanes[k - 1:k + look_ahead] if ln.startswith(":")), "")
         red_all = None
         for si in np.flatnonzero(cross[k - 1]):
-            c = _link_of(vm, str(vm.lane_ids[vm.stop_lane[si]]), via) if via else -1
+            c = link_of(vm, str(vm.lane_ids[vm.stop_lane[si]]), via) if via else -1
             if c >= 0 and vm.link_tls[c]:  # the link the ego then took: its own signal
-                red = _link_state(vm, c, sig) in RED_STATES  # (a red straight beside a green arrow)
+                red = link_state(vm, c, sig) in RED_STATES  # (a red straight beside a green arrow)
             else:  # not resolved (off its lanes, the episode ended): every link of the lane red
                 if red_all is None:
                     red_all = set(queries.red_stop_lines(states[k].signals).tolist())
@@ -260,41 +261,11 @@ def red_light_violations(states, queries: MapQueries, look_ahead: int = 100) -> 
     return n
 
 
-def _link_state(vm: VectorMap, c: int, sig: dict) -> str:
-    """Link ``c``'s state now: its signal's (``sig``: ``{(tls_id, link_index): state}``, "" when
-    absent) if it is signalled, else its fixed junction state from the net."""
-    tls = str(vm.link_tls[c])
-    return sig.get((tls, int(vm.link_tls_index[c])), "") if tls else str(vm.link_state[c])
-
-
-def _link_of(vm: VectorMap, from_lane: str, via_lane: str) -> int:
-    f, v = vm.lane_lookup.get(from_lane), vm.lane_lookup.get(via_lane)
-    if f is None or v is None:
-        return -1
-    for c in vm.links_from.get(f, ()):
-        if int(vm.link_via[c]) == v:
-            return c
-    return -1
-
-
 def _yielding_entries(states, vm: VectorMap) -> list[tuple[int, int]]:
-    """``(step index, link)`` of every junction entry of the ego through a link that must yield:
-    its lane turns from a normal lane into an internal lane through an unsignalised
-    ``m``/``s``/``w``/``=`` link or a permissive green ``g``."""
-    lanes = [s.ego.lane for s in states]
-    out = []
-    for k in range(1, len(states)):
-        if not (lanes[k].startswith(":") and lanes[k - 1] and not lanes[k - 1].startswith(":")):
-            continue
-        c = _link_of(vm, lanes[k - 1], lanes[k])
-        if c < 0:
-            continue
-        sig = {(s.tls_id, s.link_index): s.state for s in states[k].signals}
-        tls = str(vm.link_tls[c])
-        state = _link_state(vm, c, sig)
-        if (tls and state == "g") or (not tls and state in YIELD_STATES):
-            out.append((k, c))
-    return out
+    """``(step index, link)`` of every junction entry of the ego through a link that must yield
+    (:func:`nmp_sumo.dataset.conflicts.must_yield` under the signals of the entry step)."""
+    return [(k, c) for k, c in junction_entries(vm, [s.ego.lane for s in states])
+            if must_yield(vm, c, signal_states(states[k].signals))]
 
 
 @dataclass(frozen=True)
@@ -307,43 +278,6 @@ class YieldEncounter:
     other_link: int  # the priority vehicle's connection through the same junction
     area: tuple[float, float, float, float]  # [m] conflict area on the ego's / other's path (in, out, in, out)
     result: Encounter
-
-
-def _connection_path(vm: VectorMap, c: int) -> tuple[np.ndarray, float, list[int]]:
-    """(from lane + internal lanes + to lane polyline, length [m] of the from lane's polyline,
-    the internal lanes) of connection ``c``."""
-    via = via_chain(vm, c)
-    frm = vm.lane_polyline(int(vm.link_from[c]))
-    parts = [frm] + [vm.lane_polyline(v) for v in via]
-    if int(vm.link_to[c]) >= 0:
-        parts.append(vm.lane_polyline(int(vm.link_to[c])))
-    return np.concatenate(parts), polyline_length(frm), via
-
-
-def _track(states, index, vid: str, steps: range, path: np.ndarray, on_path: set[str],
-           length: float, area_in: float, area_out: float) -> ConflictTrack | None:
-    """``vid``'s passage along ``path`` over ``steps``: the box centre's arclength by
-    projection on the steps when it is on one of the ``on_path`` lanes, and by the distance
-    driven (trapezoid of the speed) from the nearest such step on the others."""
-    ks = [k for k in steps if vid in index[k]]
-    if len(ks) < 2:
-        return None
-    rows = [(states[k].time, states[k].actors, index[k][vid]) for k in ks]
-    t = np.array([r[0] for r in rows])
-    xy = np.array([[a.x[j], a.y[j]] for _, a, j in rows])
-    v = np.array([a.speed[j] for _, a, j in rows])
-    acc = np.array([a.accel[j] for _, a, j in rows])
-    on = np.array([str(a.lane[j]) in on_path for _, a, j in rows])
-    if not on.any():
-        return None
-    driven = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
-    s = np.empty(len(t))
-    s[on] = arclength_on_path(xy[on], path)
-    on_idx = np.flatnonzero(on)
-    for i in np.flatnonzero(~on):
-        n = on_idx[np.argmin(np.abs(on_idx - i))]
-        s[i] = s[n] + driven[i] - driven[n]
-    return ConflictTrack(t, s, v, acc, float(length), float(area_in), float(area_out))
 
 
 def yield_encounters(states, vm: VectorMap, horizon: float = ENCOUNTER_HORIZON) -> list[YieldEncounter]:
@@ -360,81 +294,31 @@ def yield_encounters(states, vm: VectorMap, horizon: float = ENCOUNTER_HORIZON) 
     ego_id = states[0].ego.id
     out = []
     for k, c in entries:
-        junction = junction_of(states[k].ego.lane)
-        e_path, e_from_len, e_via = _connection_path(vm, c)
+        e_path, e_from_len, e_via = connection_path(vm, c)
         if not e_via:
             continue
         e_via_ids = {str(vm.lane_ids[v]) for v in e_via}
         e_internal = np.concatenate([vm.lane_polyline(v) for v in e_via])
         k_exit = next((i for i in range(k, len(states)) if states[i].ego.lane not in e_via_ids), len(states))
-        e_on = e_via_ids | {str(vm.lane_ids[vm.link_from[c]]), str(vm.lane_ids[vm.link_to[c]])}
+        e_on = connection_lanes(vm, c, e_via)
         window = range(max(0, k - pad), min(len(states), k_exit + pad))
-        sig = {(s.tls_id, s.link_index): s.state for s in states[k].signals}
-        lane_link = _junction_links(vm, junction)
-        from_edge = str(vm.lane_edge[vm.link_from[c]])
         ego = states[k].ego
-        seen: set[str] = set()
-        for i in window:
-            if i < k - 1:
-                continue
+        for i, j, vid, oc in priority_vehicles(states, index, vm, ego_id, c, k, [i for i in window if i >= k - 1]):
             a = states[i].actors
-            for j in range(len(a)):
-                vid = str(a.ids[j])
-                lane = str(a.lane[j])
-                if vid == ego_id or vid in seen or junction_of(lane) != junction:
-                    continue
-                seen.add(vid)
-                oc = _first_link(states, index, vid, i, lane_link)
-                if oc < 0 or str(vm.lane_edge[vm.link_from[oc]]) == from_edge:
-                    continue
-                inside = vid in index[k] and junction_of(str(states[k].actors.lane[index[k][vid]])) == junction
-                tls = str(vm.link_tls[oc])
-                st_c = _link_state(vm, oc, sig)
-                if not (inside or (tls and st_c == "G") or (not tls and st_c in "MO")):
-                    continue
-                o_path, o_from_len, o_via = _connection_path(vm, oc)
-                o_internal = np.concatenate([vm.lane_polyline(v) for v in o_via])
-                area = conflict_area(e_internal, o_internal, 0.5 * (ego.width + float(a.width[j])))
-                if area is None:
-                    continue
-                area = (e_from_len + area[0], e_from_len + area[1], o_from_len + area[2], o_from_len + area[3])
-                o_on = {str(vm.lane_ids[v]) for v in o_via} | {str(vm.lane_ids[vm.link_from[oc]]),
-                                                             str(vm.lane_ids[vm.link_to[oc]])}
-                et = _track(states, index, ego_id, window, e_path, e_on, ego.length, area[0], area[1])
-                ot = _track(states, index, vid, range(max(0, k - pad), min(len(states), i + 3 * pad)),
-                            o_path, o_on, float(a.length[j]), area[2], area[3])
-                if et is None or ot is None:
-                    continue
-                out.append(YieldEncounter(k, c, vid, oc, area, encounter(et, ot)))
+            o_path, o_from_len, o_via = connection_path(vm, oc)
+            o_internal = np.concatenate([vm.lane_polyline(v) for v in o_via])
+            area = conflict_area(e_internal, o_internal, 0.5 * (ego.width + float(a.width[j])))
+            if area is None:
+                continue
+            area = (e_from_len + area[0], e_from_len + area[1], o_from_len + area[2], o_from_len + area[3])
+            o_on = connection_lanes(vm, oc, o_via)
+            et = track(states, index, ego_id, window, e_path, e_on, ego.length, area[0], area[1])
+            ot = track(states, index, vid, range(max(0, k - pad), min(len(states), i + 3 * pad)),
+                       o_path, o_on, float(a.length[j]), area[2], area[3])
+            if et is None or ot is None:
+                continue
+            out.append(YieldEncounter(k, c, vid, oc, area, encounter(et, ot)))
     return out
-
-
-def _junction_links(vm: VectorMap, junction: str) -> dict[str, int]:
-    """``{internal lane id: link}`` of every connection through ``junction``."""
-    out: dict[str, int] = {}
-    for c in range(len(vm.link_via)):
-        v = int(vm.link_via[c])
-        if v >= 0 and junction_of(str(vm.lane_ids[v])) == junction and vm.lane_kind[int(vm.link_from[c])] != INTERNAL:
-            for w in via_chain(vm, c):
-                out.setdefault(str(vm.lane_ids[w]), c)
-    return out
-
-
-def _first_link(states, index, vid: str, i: int, lane_link: dict[str, int]) -> int:
-    """The connection of ``vid``'s passage through the junction it is inside at step ``i``:
-    the link of the first internal lane of that passage (looking back from ``i``)."""
-    first = ""
-    for k in range(i, -1, -1):
-        j = index[k].get(vid)
-        if j is None:
-            break
-        lane = str(states[k].actors.lane[j])
-        if lane not in lane_link:
-            if first:
-                break
-            continue
-        first = lane
-    return lane_link.get(first, -1)
 
 
 def failures_to_yield(states, vm: VectorMap, cfg: YieldRuleConfig = YieldRuleConfig(),
