@@ -288,6 +288,33 @@ class Session:
         """Jump ``tls`` to ``phase_index`` of its program (the cycle continues from there)."""
         self._signals.set_phase(tls, phase_index)
 
+    def set_signal_phase_duration(self, tls: str, duration: float) -> None:
+        """Hold ``tls``'s current phase for ``duration`` [s] from now (then the cycle goes on)."""
+        try:
+            libsumo.trafficlight.setPhaseDuration(tls, float(duration))
+        except Exception as e:
+            raise SimulationError(f"cannot hold the phase of {tls}: {one_line(e)}") from None
+
+    # --- lanes ----------------------------------------------------------------------------------
+
+    def lane_length(self, lane: str) -> float:
+        """[m] the length of ``lane``."""
+        try:
+            return float(libsumo.lane.getLength(lane))
+        except Exception as e:
+            raise SimulationError(f"cannot read the length of lane {lane}: {one_line(e)}") from None
+
+    def lane_vehicles(self, lane: str) -> tuple[str, ...]:
+        """The vehicles on ``lane`` after the last step."""
+        try:
+            return tuple(libsumo.lane.getLastStepVehicleIDs(lane))
+        except Exception as e:
+            raise SimulationError(f"cannot read the vehicles of lane {lane}: {one_line(e)}") from None
+
+    def lane_position(self, vid: str) -> float:
+        """[m] ``vid``'s front bumper along its current lane."""
+        return staging.lane_position(libsumo, vid)
+
     # --- the ego (nmp_sumo.sim.ego) -------------------------------------------------------------
 
     def add_ego(self, route_edges: list[str] | tuple[str, ...], mode: str = "human",
@@ -344,6 +371,23 @@ class Session:
     def keep_lane(self, vid: str) -> None:
         """Forbid a SUMO vehicle's own lane changes (staged following situations)."""
         staging.keep_lane(libsumo, vid)
+
+    def set_speed_mode(self, vid: str, mode: int) -> None:
+        """Set a SUMO vehicle's speed mode bits (``vehicle.setSpeedMode``: 0 safe speed, 1 maximum
+        acceleration, 2 maximum deceleration, 3 right of way, 4 brake for a red light, 5
+        disregard right of way within junctions (inverted); SUMO's default is 31).  Only for a
+        vehicle already in the net: a mode set before its insertion does not hold."""
+        staging.set_speed_mode(libsumo, vid, mode)
+
+    def remove_vehicle(self, vid: str) -> None:
+        """Take a SUMO vehicle out of the simulation now (a staged stream replaces the demand)."""
+        staging.remove(libsumo, vid)
+
+    def stop_vehicle(self, vid: str, edge: str, pos: float, lane_index: int, duration: float,
+                     parking: bool = False) -> None:
+        """Stop a SUMO vehicle on ``edge``'s lane ``lane_index`` at ``pos`` [m] for ``duration``
+        [s]; ``parking``: it parks beside the road, off the lane (a parked truck)."""
+        staging.stop(libsumo, vid, edge, pos, lane_index, duration, parking)
 
 
 def bare_stepping(inputs: SumoInputs, seed: int, cfg: SimConfig, warmup_steps: int,

@@ -1,5 +1,6 @@
-"""Staging situations with SUMO's own vehicles: insert one, force its speed, make it change lane
-or keep its lane; and the vehicle types those insertions resolve to.
+"""Staging situations with SUMO's own vehicles: insert one, force its speed or its speed mode, make
+it change lane or keep its lane, stop, park or remove it, read where it is on its lane; and the
+vehicle types those insertions resolve to.
 
 Each function takes the libsumo handle of a running :class:`~nmp_sumo.sim.session.Session`
 and turns a refusal of SUMO into a :class:`~nmp_sumo.sim.failure.SimulationError` naming the
@@ -70,3 +71,41 @@ def keep_lane(sumo: ModuleType, vid: str) -> None:
         sumo.vehicle.setLaneChangeMode(vid, 0)
     except Exception as e:
         raise SimulationError(f"cannot fix the lane of {vid}: {one_line(e)}") from None
+
+
+def set_speed_mode(sumo: ModuleType, vid: str, mode: int) -> None:
+    """Set a SUMO vehicle's speed mode bits (``vehicle.setSpeedMode``; 31 is SUMO's default)."""
+    try:
+        sumo.vehicle.setSpeedMode(vid, int(mode))
+    except Exception as e:
+        raise SimulationError(f"cannot set the speed mode of {vid}: {one_line(e)}") from None
+
+
+def stop(sumo: ModuleType, vid: str, edge: str, pos: float, lane_index: int, duration: float,
+         parking: bool = False) -> None:
+    """Stop a SUMO vehicle on ``edge``'s lane ``lane_index`` at ``pos`` [m] for ``duration`` [s];
+    ``parking``: it parks beside the road (off the lane; SUMO places it one lane width to the
+    right of the edge's outer lane) and no longer blocks the lane."""
+    try:
+        sumo.vehicle.setStop(vid, edge, float(pos), int(lane_index), float(duration),
+                             sumo.STOP_PARKING if parking else sumo.STOP_DEFAULT)
+    except Exception as e:
+        raise SimulationError(f"cannot stop {vid}: {one_line(e)}") from None
+
+
+def lane_position(sumo: ModuleType, vid: str) -> float:
+    """[m] a SUMO vehicle's front bumper along its current lane."""
+    try:
+        return float(sumo.vehicle.getLanePosition(vid))
+    except Exception as e:
+        raise SimulationError(f"cannot read the lane position of {vid}: {one_line(e)}") from None
+
+
+def remove(sumo: ModuleType, vid: str) -> None:
+    """Take a SUMO vehicle out of the simulation now (and out of the read-out: libsumo fails the
+    next step for a removed vehicle that is still subscribed)."""
+    try:
+        sumo.vehicle.unsubscribe(vid)
+        sumo.vehicle.remove(vid)
+    except Exception as e:
+        raise SimulationError(f"cannot remove {vid}: {one_line(e)}") from None
