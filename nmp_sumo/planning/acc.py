@@ -1,7 +1,8 @@
 """ACC: follow the route's lane centre line, keep a safe gap, stop at red lights.
 
 The speed along the :class:`~nmp_sumo.planning.route.RoutePath` comes from the Intelligent
-Driver Model (Treiber, Hennecke & Helbing 2000) integrated over the horizon at ``sim_dt``::
+Driver Model (Treiber, Hennecke & Helbing 2000) integrated over the horizon at the run's sim step
+(``TimeConfig.sim_dt``, the planner's ``rollout_dt``)::
 
     a = a_max [1 - (v / v0)^delta - (s* / gap)^2],   s* = s0 + v T + v (v - v_lead) / (2 sqrt(a_max b))
 
@@ -25,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nmp_sumo.config import DEFAULT_PRESET, get_preset
 from nmp_sumo.sensors.hdmap.vector import VectorMap
 from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.route import RouteFollower, RoutePath
@@ -32,6 +34,7 @@ from nmp_sumo.sim.state import WorldState
 
 STOP_STATES = frozenset("rRu")
 AMBER_STATES = frozenset("yY")
+DEFAULT_ROLLOUT_DT = get_preset(DEFAULT_PRESET).time.sim_dt  # [s] the default preset's sim step (TimeConfig.sim_dt)
 
 
 @dataclass(frozen=True)
@@ -47,13 +50,12 @@ class IDMConfig:
     amber_decel: float = 3.0  # [m/s^2] stop for amber only when this suffices
     corridor_margin: float = 0.4  # [m] added to the half widths of the lateral corridor test
     lookahead: float = 100.0  # [m] obstacles searched this far along the path
-    sim_dt: float = 0.1  # [s] integration step of the roll-out
     blend_distance: float = 12.0  # [m] lateral offset decays to 0 over this (at least)
     blend_time: float = 1.5  # [s] ... or over this times the speed
 
     def __post_init__(self) -> None:
         for name in ("max_accel", "comfort_decel", "headway", "delta", "max_decel", "amber_decel",
-                     "lookahead", "sim_dt", "blend_distance", "blend_time"):
+                     "lookahead", "blend_distance", "blend_time"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: must be > 0, got {getattr(self, name)}")
         if self.min_gap < 0:
@@ -126,17 +128,17 @@ def find_obstacles(path: RoutePath, s_ego: float, ego_length: float, ego_width: 
 
 
 def idm_rollout(path: RoutePath, s0: float, v0: float, ego_length: float, obstacles: Obstacles,
-                horizon: float, cfg: IDMConfig, speed_scale: np.ndarray | float = 1.0
+                horizon: float, cfg: IDMConfig, dt: float, speed_scale: np.ndarray | float = 1.0
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Integrate IDM along ``path`` from (``s0`` [m], ``v0`` [m/s]) for ``horizon`` [s].
+    """Integrate IDM along ``path`` from (``s0`` [m], ``v0`` [m/s]) for ``horizon`` [s] in steps
+    of ``dt`` [s] (the run's sim step).
 
     ``speed_scale`` ``(P,)`` gives ``P`` profiles at once, each with desired speed
     ``speed_scale * advisory(s)``.  Returns times ``(K,)`` [s] and arc lengths / speeds
-    ``(P, K)`` (``K = horizon / sim_dt + 1``, t = 0 first)."""
+    ``(P, K)`` (``K = horizon / dt + 1``, t = 0 first)."""
     scale = np.atleast_1d(np.asarray(speed_scale, dtype=np.float64))
     p = len(scale)
-    k = int(round(horizon / cfg.sim_dt))
-    dt = cfg.sim_dt
+    k = int(round(horizon / dt))
     t = np.arange(k + 1) * dt
     s = np.empty((p, k + 1))
     v = np.empty((p, k + 1))
@@ -178,9 +180,11 @@ class ACCPlanner(Planner):
 
     name = "acc"
 
-    def __init__(self, vm: VectorMap, cfg: IDMConfig = IDMConfig()) -> None:
+    def __init__(self, vm: VectorMap, cfg: IDMConfig = IDMConfig(),
+                 rollout_dt: float = DEFAULT_ROLLOUT_DT) -> None:
         self.vm = vm
         self.cfg = cfg
+        self.rollout_dt = rollout_dt  # [s] the IDM roll-out's step: the run's TimeConfig.sim_dt
         self.follower = RouteFollower(vm)
 
     def reset(self) -> None:
@@ -190,7 +194,7 @@ class ACCPlanner(Planner):
         ego, cfg = inp.ego, self.cfg
         path, s0, lat0 = self.follower.locate(ego.x, ego.y, ego.lane, inp.route_edges, ego.route_index)
         obs = find_obstacles(path, s0, ego.length, ego.width, ego.speed, inp.world, inp.world.ego_index, cfg)
-        t, s, v = idm_rollout(path, s0, ego.speed, ego.length, obs, inp.horizon, cfg)
+        t, s, v = idm_rollout(path, s0, ego.speed, ego.length, obs, inp.horizon, cfg, self.rollout_dt)
         n_out = int(round(inp.horizon / inp.dt)) + 1
         t_out = np.arange(n_out) * inp.dt
         s_out = np.interp(t_out, t, s[0])

@@ -32,7 +32,8 @@ import numpy as np
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
 from nmp_sumo.sensors.hdmap.queries import MapQueries
 from nmp_sumo.sensors.hdmap.vector import VectorMap
-from nmp_sumo.planning.acc import IDMConfig, find_obstacles, idm_rollout, path_to_xy
+from nmp_sumo.planning.acc import (DEFAULT_ROLLOUT_DT, IDMConfig, find_obstacles, idm_rollout,
+                                  path_to_xy)
 from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.route import RouteFollower
 
@@ -67,10 +68,11 @@ class PDMPlanner(Planner):
     name = "pdm"
 
     def __init__(self, vm: VectorMap, cfg: PDMConfig = PDMConfig(), idm: IDMConfig = IDMConfig(),
-                 queries: MapQueries | None = None) -> None:
+                 queries: MapQueries | None = None, rollout_dt: float = DEFAULT_ROLLOUT_DT) -> None:
         self.vm = vm
         self.cfg = cfg
         self.idm = idm
+        self.rollout_dt = rollout_dt  # [s] the IDM roll-out's step: the run's TimeConfig.sim_dt
         self.queries = queries or MapQueries(vm)
         self.follower = RouteFollower(vm)
         self.last_scores: np.ndarray | None = None
@@ -84,7 +86,7 @@ class PDMPlanner(Planner):
         path, s0, lat0 = self.follower.locate(ego.x, ego.y, ego.lane, inp.route_edges, ego.route_index)
         obs = find_obstacles(path, s0, ego.length, ego.width, ego.speed, world, world.ego_index, idm)
         fr = np.array(cfg.speed_fractions, dtype=np.float64)
-        t, s, v = idm_rollout(path, s0, ego.speed, ego.length, obs, inp.horizon, idm, fr)
+        t, s, v = idm_rollout(path, s0, ego.speed, ego.length, obs, inp.horizon, idm, self.rollout_dt, fr)
         offs = np.array(cfg.offsets, dtype=np.float64)
         n_o, n_f = len(offs), len(fr)
         # proposals in order: offset-major, so index 0 = first offset at the first fraction
