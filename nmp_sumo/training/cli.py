@@ -11,7 +11,8 @@
 (tests and benchmarks only).  ``--set`` takes any :class:`nmp_sumo.model.config.TrainConfig`
 field (``lr=3e-4``) or loss field (``loss.use_gamma=false``), optionally prefixed by its section
 ``train.`` (``train.lr=3e-4``, ``train.loss.use_gamma=false``).  The run folder's ``config.json``
-records the resolved ``train`` section and the preset (:func:`nmp_sumo.settings.write_config`).
+records the resolved ``train`` section and the preset (:func:`nmp_sumo.settings.write_config`),
+written before the first step.
 """
 
 
@@ -76,9 +77,13 @@ def main(argv: list[str] | None = None) -> int:
     cfg = apply_overrides(cfg, args.overrides + ([f"steps={args.steps}"] if args.steps is not None else []))
     ds_train, ds_val = load_dataset(args.data, get_preset(cfg.preset), cfg.seed)
     violation_fn = None if args.data.startswith("synthetic:") else rule_violations
+    rank0 = int(os.environ.get("RANK", "0")) == 0
+    # recorded before the first step (a run that stops early says what it ran with); not over an
+    # existing run that train() will refuse to overwrite (its last.pt without --resume)
+    if rank0 and (args.resume or not (Path(args.out) / "last.pt").exists()):
+        write_config(args.out, {"train": cfg, "preset": get_preset(cfg.preset)})
     res = train(cfg, ds_train, ds_val, args.out, resume=args.resume, violation_fn=violation_fn)
-    if int(os.environ.get("RANK", "0")) == 0:
-        write_config(res.out_dir, {"train": cfg, "preset": get_preset(cfg.preset)})
+    if rank0:
         print(f"trained to step {res.step}; checkpoints in {res.out_dir}")
     if dist.is_initialized():
         dist.destroy_process_group()
