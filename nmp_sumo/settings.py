@@ -183,6 +183,49 @@ def apply_overrides(sections: dict[str, Any], items: list[str], default_section:
             for name, obj in sections.items()}
 
 
+def item_key(item: str) -> str:
+    """The ``section.key`` of a ``section.key=value`` item (``''`` when it has no ``=``)."""
+    return item.split("=", 1)[0].strip() if "=" in item else ""
+
+
+def _value(sections: dict[str, Any], key: str) -> Any:
+    parts = key.split(".")
+    v = sections[parts[0]]
+    for p in parts[1:]:
+        v = getattr(v, p)
+    return v
+
+
+def canonical_items(sections: dict[str, Any], items: list[str]) -> tuple[str, ...]:
+    """``items`` as one ``section.key=value`` per key they set, sorted by key, each value the
+    text (:func:`to_text`) of its value in ``sections`` (what :func:`apply_overrides` made of
+    them): two lists that set the same values give the same tuple (``sim.step_length=0.10`` and
+    ``sim.step_length=0.1``; the later of two items on one key).  ``items`` must have been
+    applied to ``sections`` (the keys are not checked again)."""
+    keys = sorted({item_key(it) for it in items})
+    return tuple(f"{k}={to_text(_value(sections, k))}" for k in keys)
+
+
+def flat_config(config: dict, prefix: str = "") -> dict[str, Any]:
+    """``{"section.key": value}`` of a :func:`resolved_config` (nested sections as dotted
+    keys)."""
+    out: dict[str, Any] = {}
+    for k, v in config.items():
+        if isinstance(v, dict):
+            out.update(flat_config(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def differing_keys(old: dict, new: dict) -> list[tuple[str, Any, Any]]:
+    """``(key, old value, new value)`` of every dotted key that the two resolved configs
+    (:func:`resolved_config`, or what :func:`read_config` read) both hold with different values,
+    in ``new``'s order."""
+    a, b = flat_config(old), flat_config(new)
+    return [(k, a[k], v) for k, v in b.items() if k in a and a[k] != v]
+
+
 def _plain(v: Any) -> Any:
     if dataclasses.is_dataclass(v) and not isinstance(v, type):
         return {f.name: _plain(getattr(v, f.name)) for f in dataclasses.fields(v)}

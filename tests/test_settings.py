@@ -15,7 +15,12 @@ import pytest
 import torch
 
 from cli_checks import assert_one_line_error
+from nmp_sumo.closedloop.drive import check_config
+from nmp_sumo.closedloop.drive import main as drive_main
+from nmp_sumo.closedloop.drive_settings import (NOT_PASSED, READS, drive_sections, job_items,
+                                                job_sections, resolve)
 from nmp_sumo.closedloop.loop import LoopConfig
+from nmp_sumo.closedloop.suites import Job, run_job
 from nmp_sumo.config import DEFAULT_PRESET, PRESETS, TimeConfig, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.evaluation.openloop import EvalConfig, eval_sections
@@ -27,8 +32,8 @@ from nmp_sumo.planning.acc import IDMConfig
 from nmp_sumo.planning.base import PlannerInput
 from nmp_sumo.planning.guard import GuardConfig
 from nmp_sumo.planning.pdm import PDMConfig
-from nmp_sumo.settings import (CONFIG_FILE, apply_overrides, convert, known_keys, read_config,
-                               resolved_config, to_text, write_config)
+from nmp_sumo.settings import (CONFIG_FILE, apply_overrides, canonical_items, convert, differing_keys,
+                               known_keys, read_config, resolved_config, to_text, write_config)
 from nmp_sumo.sim.session import SimConfig, SumoInputs, sumo_args
 from nmp_sumo.sim.tracker import TrackerConfig
 from nmp_sumo.training.cli import main as train_main
@@ -41,6 +46,7 @@ TINY_TRAIN = ["--data", "synthetic:4", "--preset", "tiny", "--steps", "1", "--se
 
 DRIVE_SECTIONS = {"sampler": SamplerConfig(), "guard": GuardConfig(), "pdm": PDMConfig(),
                   "idm": IDMConfig(), "tracker": TrackerConfig(), "sim": SimConfig(), "loop": LoopConfig()}
+assert drive_sections() == DRIVE_SECTIONS  # drive's own sections, the dataclasses named here
 COMMANDS = {"train": {"train": TrainConfig()}, "eval": eval_sections(), "drive": DRIVE_SECTIONS}
 
 
@@ -170,6 +176,11 @@ def test_train_and_eval_write_their_resolved_config(tmp_path):
     assert train_main([*TINY_TRAIN, "--out", str(run), "--set", "train.lr=0.002",
                        "--set", "loss.gamma=5", "--set", "train.loss.reg_weights=1,1,1,1,2,2"]) == 0
     rec = read_config(run)
+    # written before the first step, so before the step's checkpoint
+    assert (run / CONFIG_FILE).stat().st_mtime_ns <= (run / "last.pt").stat().st_mtime_ns
+    with pytest.raises(UserError, match="already holds a run"):  # and never over a run it refuses
+        train_main([*TINY_TRAIN, "--out", str(run), "--set", "train.lr=0.005"])
+    assert read_config(run) == rec
     assert rec["train"]["lr"] == 0.002 and rec["train"]["steps"] == 1 and rec["train"]["batch_size"] == 2
     assert rec["train"]["loss"]["gamma"] == 5.0 and rec["train"]["loss"]["reg_weights"] == [1, 1, 1, 1, 2, 2]
     assert rec["preset"]["name"] == "tiny" and rec["preset"]["time"]["sim_dt"] == 0.1
@@ -233,3 +244,115 @@ def test_the_presets_clock_owns_the_planners_horizon():
     slow = TimeConfig(plan_dt=1.0, num_plan_steps=4)
     inp = PlannerInput.for_time(slow, time=0.0, ego=None, world=None, route_edges=(), history=None)
     assert (inp.horizon, inp.dt) == (3.0, 1.0)
+
+
+# --- drive ---------------------------------------------------------------------------------------
+
+def test_every_drive_key_a_planner_reads_travels_with_its_job():
+    """Each key of a section some planner reads, set on the command line, is the value the job's
+    worker rebuilds from the job's plain-text settings (and a section no planner reads yet is
+    refused, never ignored)."""
+    readers: dict[str, str] = {}
+    for p, secs in READS.items():  # the first planner that reads it (sumo for sim: its own clock)
+        for sec in secs:
+            readers.setdefault(sec, p)
+    assert set(readers) | set(NOT_PASSED) == set(DRIVE_SECTIONS)
+    for key in known_keys(DRIVE_SECTIONS):
+        section = key.split(".")[0]
+        want = _first_valid(DRIVE_SECTIONS, key)
+        if key == "sim.step_length":
+            want = 0.05  # a step the clock can run at (0.5 s plans, 0.1 s sweeps)
+        item = f"{key}={to_text(want)}"
+        if section in NOT_PASSED:
+            with pytest.raises(UserError, match=rf"^--set {item}: not passed to the closed loop yet"):
+                resolve("pdm", [item])
+            continue
+        sections = resolve(readers[section], [item])
+        items = job_items(sections, [item])
+        assert items == (item,) and isinstance(items, tuple), key
+        assert _get(job_sections(items), key) == want, key
+    # one item per key, the later wins, the value written back as it was read
+    s = resolve("pdm", ["pdm.weight_ttc=3", "sim.collision_margin=0.10", "pdm.weight_ttc=4"])
+    assert job_items(s, ["pdm.weight_ttc=3", "sim.collision_margin=0.10", "pdm.weight_ttc=4"]) == (
+        "pdm.weight_ttc=4.0", "sim.collision_margin=0.1")
+    assert job_items(s, ["pdm.weight_ttc=3", "sim.collision_margin=0.10"], only=READS["sumo"]) == (
+        "sim.collision_margin=0.1",)
+    assert canonical_items(s, []) == ()
+
+
+def test_drive_refuses_settings_its_planner_does_not_read():
+    with pytest.raises(UserError, match=r"^--set pdm.weight_ttc=3: --planner acc does not read the pdm "
+                                        r"section \(it reads: idm, sim, loop\)"):
+        resolve("acc", ["pdm.weight_ttc=3"])
+    with pytest.raises(UserError, match=r"^--set guard.margin_lon=1: --no-guard turns the guard off"):
+        resolve("nmp", ["guard.margin_lon=1"], guard=False)
+    with pytest.raises(UserError, match=r"^--set sim.step_length=0.3: sweep_dt: must be >= sim_dt"):
+        resolve("pdm", ["sim.step_length=0.3"])
+    with pytest.raises(UserError, match=r"^--set sim.step_length=0.05: --planner nmp steps SUMO at its "
+                                        r"checkpoint's preset"):
+        resolve("nmp", ["sim.step_length=0.05"])
+    assert resolve("nmp", ["guard.margin_lon=1"])["guard"].margin_lon == 1.0
+
+
+def test_make_planner_builds_the_planners_from_the_jobs_settings():
+    from nmp_sumo.closedloop.planners import make_planner
+    from nmp_sumo.model.checkpoint import load_checkpoint
+    from nmp_sumo.model.shipped import shipped_checkpoint
+    from nmp_sumo.sensors.hdmap.vector import load_vector_map
+    from nmp_sumo.sim.scenarios import spec_for_scenario
+
+    vm = load_vector_map(spec_for_scenario("traffic_light", 0).inputs.net)
+    items = ("idm.headway=2.5", "pdm.weight_ttc=7.0", "sim.step_length=0.05")
+    pdm = make_planner("pdm", None, vm, overrides=items).planner
+    assert (pdm.cfg.weight_ttc, pdm.idm.headway, pdm.rollout_dt) == (7.0, 2.5, 0.05)
+    acc = make_planner("acc", None, vm, overrides=items[:1]).planner
+    assert (acc.cfg.headway, acc.rollout_dt) == (2.5, 0.1)  # the default sim step
+    nmp = make_planner("nmp", None, vm, overrides=("guard.margin_lon=1.0",)).planner
+    det = load_checkpoint(shipped_checkpoint())[2].det_threshold
+    assert nmp.guard == GuardConfig(score_threshold=det, margin_lon=1.0) and det != GuardConfig().score_threshold
+    assert make_planner("nmp", None, vm).planner.guard == GuardConfig(score_threshold=det)
+
+
+def test_drive_bad_set_items_are_one_line_errors_from_the_real_cli(tmp_path):
+    out = tmp_path / "drive"
+    dr = ["drive", "--planner", "pdm", "--scenario", "traffic_light", "--episodes", "1", "--seed", "0",
+          "--out", str(out), "--no-reference", "--steps", "20"]
+    # (a bad type, a section no planner reads and one this planner does not: resolve's tests above)
+    assert_one_line_error(_cli(*dr, "--set", "pdm.weight_tt=3"), "--set pdm.weight_tt=3",
+                          "unknown key 'pdm.weight_tt'", "pdm.weight_ttc")
+    assert_one_line_error(_cli(*dr, "--set", "loop.replan_hz=5", "--set", "idm.headway=0"),
+                          "--set idm.headway=0", "headway: must be > 0")
+    assert not out.exists()
+
+
+def test_drive_set_changes_the_episode_records_it_and_refuses_another_set_on_resume(tmp_path, capsys):
+    """A pdm episode with its proposals slowed to 0.2 of the advisory speed drives less far than
+    the default one; the episode line and config.json say what it ran with; a second run into the
+    folder with other settings is refused before any episode, the same settings are accepted."""
+    steps = 80  # 1 s of SUMO driving, then 7 s of pdm
+    default = run_job(Job("pdm", None, "traffic_light", 0, steps=steps))
+    assert default["status"] == "ok" and "set" not in default, default.get("reason")
+    out = tmp_path / "tl"
+    args = ["--planner", "pdm", "--scenario", "traffic_light", "--episodes", "1", "--seed", "0",
+            "--out", str(out), "--no-reference", "--workers", "1", "--steps", str(steps), "--json"]
+    assert drive_main([*args, "--set", "pdm.speed_fractions=0.2", "--set", "sim.collision_margin=0.0"]) == 0
+    line = json.loads((out / "episodes" / "pdm" / "traffic_light.jsonl").read_text())
+    assert line["set"] == ["pdm.speed_fractions=0.2", "sim.collision_margin=0.0"]
+    slow, fast = line["metrics"]["progress"], default["metrics"]["progress"]
+    assert fast > 10.0 and slow < 0.6 * fast, (slow, fast)
+    rec = read_config(out)
+    assert set(rec) == set(DRIVE_SECTIONS) and rec["pdm"]["speed_fractions"] == [0.2]
+    assert {k: v for k, v in rec.items() if k != "pdm"} == resolved_config(
+        {k: v for k, v in DRIVE_SECTIONS.items() if k != "pdm"})
+    capsys.readouterr()
+
+    assert drive_main([*args, "--set", "pdm.speed_fractions=0.4"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: --set pdm.speed_fractions: "), err
+    assert "pdm.speed_fractions=0.2 (its config.json), this run has pdm.speed_fractions=0.4" in err[0]
+    assert drive_main(args) == 2  # no --set is the defaults: different too
+    assert "pdm.speed_fractions=0.2" in capsys.readouterr().err
+    assert read_config(out)["pdm"]["speed_fractions"] == [0.2]  # left as it was
+    check_config(out, resolve("pdm", ["pdm.speed_fractions=0.20", "sim.collision_margin=0"]))  # the same
+    assert differing_keys(rec, resolved_config(DRIVE_SECTIONS)) == [
+        ("pdm.speed_fractions", [0.2], list(PDMConfig().speed_fractions))]

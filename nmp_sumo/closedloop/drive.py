@@ -4,6 +4,7 @@
     nmp-sumo drive --planner acc --scenario traffic_light --episodes 3 --seed 1 --out runs/tl --video
     nmp-sumo drive --planner sumo --net my.net.xml --episodes 5 --seed 0 --out runs/mynet
     nmp-sumo drive --planner pdm --sumocfg city/a.sumocfg --sumocfg city/b.sumocfg --episodes 8 --seed 0 --out runs/city
+    nmp-sumo drive --planner pdm --scenario traffic_light --episodes 5 --seed 0 --out runs/ttc --set pdm.weight_ttc=10
 
 Seeds ``S, S+1, ..., S+N-1`` per suite.  ``--suite all`` is every shipped suite
 (:data:`nmp_sumo.closedloop.suites.SUITES`), or name some with commas; ``--scenario NAME`` is one
@@ -22,6 +23,14 @@ ends early on arrival or when the ego is blocked (standing 60 s without a signal
 cross traffic to wait for).  ``--fixed-durations`` runs the scenarios' fixed durations instead
 (as runs made before the route rule did); the summary's ``time_rule`` says which.
 
+``--set section.key=value`` (repeatable) sets a field of a closed-loop config the planner reads:
+``pdm``, ``idm`` (the ACC and PDM planners' speed profile), ``guard`` (nmp's collision guard; its
+``score_threshold`` defaults to the checkpoint's calibrated one), ``sim`` (how SUMO is started;
+also the reference episodes') and ``loop`` (:mod:`nmp_sumo.closedloop.drive_settings`);
+``OUT/config.json`` records every section, written before the first episode.  A run into a folder
+whose ``config.json`` records other settings is refused (the key named): its episodes would mix
+two configurations.
+
 Exit code 0 when every episode succeeded; 3 when some failed (one line ``error: F of N episodes
 failed; see DIR/episodes`` on stderr, the summary and tables still written); 2 for a user's
 mistake.
@@ -34,12 +43,14 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
+from nmp_sumo.closedloop.drive_settings import READS, drive_sections, job_items, resolve
 from nmp_sumo.closedloop.planners import KNOWN, check_commitment, check_guard, check_planner
 from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_reference, check_outputs,
-                                       default_workers, load_episodes, partial_path, resume_partial,
-                                       run_local, run_ray, write_outputs)
+                                       default_workers, load_episodes, partial_path, reference_kind,
+                                       resume_partial, run_local, run_ray, write_outputs)
 from nmp_sumo.errors import ArgumentParser as _Parser, MAX_EPISODES, SEED_MAX, UserError, int_in
 from nmp_sumo.jsonio import dumps as json_dumps
+from nmp_sumo.settings import CONFIG_FILE, differing_keys, read_config, resolved_config, to_text, write_config
 
 # exit code when the run finished but some episode failed (its summary and tables are written)
 EXIT_EPISODES_FAILED = 3
@@ -86,6 +97,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-reference", action="store_true",
                    help="skip the SUMO-driver reference episodes (progress_vs_sumo stays empty)")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                   help=f"a field of a closed-loop config (repeatable): sections "
+                        f"{', '.join(drive_sections())}; e.g. pdm.weight_ttc=3, idm.headway=2, "
+                        f"sim.collision_margin=0.1, loop.replan_hz=5 (only the sections the planner reads)")
     return p
 
 
@@ -98,9 +113,10 @@ class Suite:
     sumocfg: str | None = None
 
     def job(self, planner: str, checkpoint: str | None, seed: int, a: argparse.Namespace,
-            commitment: float | None = None, guard: bool | None = None) -> Job:
+            commitment: float | None = None, guard: bool | None = None,
+            overrides: tuple[str, ...] = ()) -> Job:
         return Job(planner, checkpoint, self.name, seed, self.net, a.routes, a.steps, commitment, guard,
-                   self.sumocfg, a.fixed_durations)
+                   self.sumocfg, a.fixed_durations, overrides)
 
 
 def _sumocfg_suites(paths: list[str], seed: int) -> list[Suite]:
@@ -167,6 +183,33 @@ def _failure_clips(a: argparse.Namespace, suites: list[Suite], mine: list[dict],
                   file=sys.stderr)
 
 
+def check_config(out: Path, sections: dict) -> None:
+    """Refuse (one-line :class:`UserError`) to run into ``out`` when its ``config.json`` records
+    other settings than ``sections`` (its episodes and summary would mix two configurations) or
+    is not a drive config; a folder without one (or with the same settings) is accepted."""
+    path = out / CONFIG_FILE
+    if not path.exists():
+        return
+    try:
+        old = read_config(path)
+    except (OSError, ValueError) as e:
+        raise UserError(f"{path}: unreadable ({type(e).__name__}); it records the settings of the "
+                        f"episodes in {out}: repair it or use another --out") from None
+    if not isinstance(old, dict) or not set(old) <= set(sections):
+        names = ", ".join(old) if isinstance(old, dict) else type(old).__name__
+        raise UserError(f"{path}: not a drive config (sections {names}); use another --out")
+    diff = differing_keys(old, resolved_config(sections))
+    if diff:
+        key, was, now = diff[0]
+        more = f" ({len(diff) - 1} more keys differ)" if len(diff) > 1 else ""
+        raise UserError(f"--set {key}: {out} holds episodes run with {key}={_text(was)} (its {CONFIG_FILE}), "
+                        f"this run has {key}={_text(now)}{more}; pass the same --set, or another --out")
+
+
+def _text(v) -> str:
+    return to_text(tuple(v) if isinstance(v, list) else v)
+
+
 def main(argv: list[str] | None = None) -> int:
     a = build_parser().parse_args(argv)
     try:
@@ -181,6 +224,12 @@ def _main(a: argparse.Namespace) -> int:
     check_commitment(a.planner, a.commitment)
     guard = False if a.no_guard else None
     check_guard(a.planner, guard)
+    sections = resolve(a.planner, a.overrides, guard)
+    if a.overrides and a.video:
+        raise UserError("--video: the video's re-run of an episode takes no --set settings yet; "
+                        "drop --video or the --set items")
+    mine_items = job_items(sections, a.overrides)
+    ref_items = job_items(sections, a.overrides, only=READS["sumo"])  # what the SUMO driver reads
     if a.episodes < 1:
         raise UserError(f"--episodes: must be >= 1, got {a.episodes}")
     if a.workers is not None and a.workers < 1:
@@ -192,20 +241,23 @@ def _main(a: argparse.Namespace) -> int:
     if a.seed + a.episodes - 1 > SEED_MAX:
         raise UserError(f"--seed: the last seed {a.seed} + {a.episodes} - 1 is beyond SUMO's {SEED_MAX}")
     seeds = [a.seed + k for k in range(a.episodes)]
-    jobs = [su.job(a.planner, a.checkpoint, s, a, a.commitment, guard) for su in suites for s in seeds]
+    jobs = [su.job(a.planner, a.checkpoint, s, a, a.commitment, guard, mine_items)
+            for su in suites for s in seeds]
     # an unreadable summary or episode file fails now, not after the episodes have run
     planners = {a.planner} | ({"sumo"} if not a.no_reference else set())
     check_outputs(out, [(p, su.name) for p in sorted(planners) for su in suites])
+    check_config(out, sections)
+    write_config(out, sections)  # before the first episode: an interrupted run records it too
     reused: list[dict] = []  # SUMO-driver episodes of an earlier run in --out (same seed and steps)
     ref_jobs: list[Job] = []
     if a.planner != "sumo" and not a.no_reference:
         for su in suites:
             old = load_episodes(out, "sumo", su.name)
             for s in seeds:
-                ref_job = su.job("sumo", None, s, a)
+                ref_job = su.job("sumo", None, s, a, overrides=ref_items)
                 r = old.get(s)
-                if (r is not None and r.get("status") == "ok" and r.get("steps") == a.steps
-                        and r.get("time_rule", "fixed") == ref_job.time_rule):
+                if (r is not None and r.get("status") == "ok"
+                        and reference_kind(r) == (a.steps, ref_job.time_rule, ref_items)):
                     reused.append(r)
                 else:
                     ref_jobs.append(ref_job)

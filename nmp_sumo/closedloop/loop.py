@@ -29,7 +29,7 @@ from nmp_sumo.planning.base import Planner, PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.fallback import brake_to_stop
 from nmp_sumo.sim.scenarios import EpisodeSpec
 from nmp_sumo.sensors.renderer import InputRenderer
-from nmp_sumo.sim.session import Session
+from nmp_sumo.sim.session import Session, SimConfig
 from nmp_sumo.sim.state import WorldState
 from nmp_sumo.sim.tracker import Trajectory
 
@@ -193,19 +193,24 @@ def run_closed_loop(spec: EpisodeSpec, seed: int, planner: Planner | None, cfg: 
                     preset: Preset | None = None,
                     on_step: Callable[[WorldState], None] | None = None,
                     on_plan: Callable[[WorldState, PlannedTrajectory], None] | None = None,
-                    renderer: InputRenderer | None = None) -> LoopResult:
+                    renderer: InputRenderer | None = None, sim_cfg: SimConfig | None = None) -> LoopResult:
     """Run one episode of ``spec`` with ``planner`` driving the ego (``None``: the SUMO driver
     drives it the whole episode).  ``preset``: render the model input with it for the planner
-    (learned planners); ``renderer`` overrides that."""
+    (learned planners; ``sim_cfg``'s step must be its ``time.sim_dt``); ``renderer`` overrides
+    that.  ``sim_cfg``: how SUMO is started (None: :class:`SimConfig`'s defaults)."""
     t0 = _time.perf_counter()
     if planner is None:
-        res = run_episode(spec, seed, log_path, ego_mode="human", steps=steps, on_step=on_step)
+        res = run_episode(spec, seed, log_path, ego_mode="human", steps=steps, sim_cfg=sim_cfg,
+                          on_step=on_step)
         return LoopResult(res, [], _time.perf_counter() - t0)
+    if preset is not None and sim_cfg is not None:
+        sim_cfg.check_time(preset.time)
     if renderer is None and preset is not None:
         net = spec.inputs.net
         if net is None:
             raise ValueError("preset: a learned planner needs the episode's net for its map input")
         renderer = InputRenderer(preset, net, seed=seed)
     loop = ClosedLoop(planner, cfg, renderer, on_plan)
-    res = run_episode(spec, seed, log_path, ego_mode="human", steps=steps, controller=loop, on_step=on_step)
+    res = run_episode(spec, seed, log_path, ego_mode="human", steps=steps, controller=loop,
+                      sim_cfg=sim_cfg, on_step=on_step)
     return LoopResult(res, loop.records, _time.perf_counter() - t0)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nmp_sumo.closedloop.drive_settings import job_sections
 from nmp_sumo.config import Preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.sensors.hdmap.vector import VectorMap
@@ -76,17 +77,22 @@ def check_guard(name: str, guard: bool | None) -> None:
 
 
 def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
-                 commitment: float | None = None, guard: bool | None = None) -> LoadedPlanner:
+                 commitment: float | None = None, guard: bool | None = None,
+                 overrides: tuple[str, ...] = ()) -> LoadedPlanner:
     """The planner ``name`` for an episode on the net of ``vm`` (``commitment``: the sampling
     planners' plan-commitment weight, None for their default; ``guard``: nmp's collision guard,
-    None for its default)."""
+    None for its default; ``overrides``: ``drive --set`` items, :mod:`nmp_sumo.closedloop.drive_settings`:
+    the ``pdm`` / ``idm`` sections, the ``guard`` section over the checkpoint's calibrated
+    ``score_threshold``, and the ``sim`` step as the rule-based planners' roll-out step)."""
     check_planner(name, checkpoint)
     check_commitment(name, commitment)
     check_guard(name, guard)
+    sections = job_sections(overrides)
+    rollout_dt = sections["sim"].step_length  # [s] the run's sim step (TimeConfig.sim_dt)
     if name == "acc":
-        return LoadedPlanner(name, ACCPlanner(vm))
+        return LoadedPlanner(name, ACCPlanner(vm, sections["idm"], rollout_dt))
     if name == "pdm":
-        return LoadedPlanner(name, PDMPlanner(vm))
+        return LoadedPlanner(name, PDMPlanner(vm, sections["pdm"], sections["idm"], rollout_dt=rollout_dt))
     if name in LEARNED:
         import torch
 
@@ -97,7 +103,10 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
         torch.set_num_threads(1)  # one simulation per process: planners parallelise over processes
         ckpt = Path(checkpoint) if checkpoint is not None else shipped_checkpoint()
         kw = {} if commitment is None else {"commitment": commitment}
-        if name == "nmp":
+        guard_items = [it for it in overrides if it.startswith("guard.")]
+        if name == "nmp" and guard_items and guard is not False:
+            planner = _guarded_nmp(ckpt, vm, guard_items, commitment)
+        elif name == "nmp":
             from nmp_sumo.sensors.hdmap.queries import MapQueries
 
             planner = nmp_planner_from_checkpoint(ckpt, **kw, **({} if guard is None else {"guard": guard}),
@@ -106,3 +115,18 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
             planner = planner_from_checkpoint(ckpt, manual=(name == "manual"), **kw)
         return LoadedPlanner(name, planner, planner.preset)
     return LoadedPlanner(name, None)  # sumo
+
+
+def _guarded_nmp(ckpt: Path, vm: VectorMap, guard_items: list[str], commitment: float | None):
+    """:func:`~nmp_sumo.planning.nmp.nmp_planner_from_checkpoint` with its guard's config set by
+    ``guard_items`` (``guard.key=value``) over the checkpoint's calibrated ``score_threshold``."""
+    from nmp_sumo.model.checkpoint import load_checkpoint
+    from nmp_sumo.planning.guard import GuardConfig
+    from nmp_sumo.planning.nmp import DEFAULT_COMMITMENT, NMPPlanner
+    from nmp_sumo.sensors.hdmap.queries import MapQueries
+    from nmp_sumo.settings import apply_overrides
+
+    model, preset, cfg, _ = load_checkpoint(ckpt)
+    g = apply_overrides({"guard": GuardConfig(score_threshold=cfg.det_threshold)}, guard_items)["guard"]
+    return NMPPlanner(model, preset, cfg, commitment=DEFAULT_COMMITMENT if commitment is None else commitment,
+                      guard=g, queries=MapQueries(vm))

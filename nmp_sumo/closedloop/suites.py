@@ -100,6 +100,9 @@ class Job:
     guard: bool | None = None  # nmp's collision guard (None: its default, on)
     sumocfg: str | None = None  # --sumocfg FILE runs: the configuration (the suite is its stem)
     fixed_durations: bool = False  # the fixed time rule (the scenario's duration), not the route rule
+    # drive --set items of the sections this planner reads, one per key, sorted
+    # (:func:`nmp_sumo.closedloop.drive_settings.job_items`; empty: every default)
+    overrides: tuple[str, ...] = ()
 
     @property
     def time_rule(self) -> str:
@@ -145,6 +148,7 @@ def run_job(job: Job) -> dict:
 def _run_job(job: Job) -> dict:
     import numpy as np
 
+    from nmp_sumo.closedloop.drive_settings import job_sections
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.closedloop.metrics import TraceRecorder, episode_metrics, route_length, vehicles_around
     from nmp_sumo.closedloop.planners import make_planner
@@ -154,9 +158,11 @@ def _run_job(job: Job) -> dict:
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)
-    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment, job.guard)
+    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment, job.guard, job.overrides)
+    sections = job_sections(job.overrides)
     rec = TraceRecorder()
-    res = run_closed_loop(spec, job.seed, loaded.planner, steps=job.steps, preset=loaded.preset, on_step=rec)
+    res = run_closed_loop(spec, job.seed, loaded.planner, sections["loop"], steps=job.steps,
+                          preset=loaded.preset, on_step=rec, sim_cfg=sections["sim"])
     ep = res.episode
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,
@@ -165,6 +171,8 @@ def _run_job(job: Job) -> dict:
            "ego_route": list(ep.ego_route), "end_reason": ep.end_reason, "time_rule": job.time_rule,
            "time_limit": round(ep.time_limit, 3), "limit_terms": dict(ep.limit_terms),
            "blocked": ep.end_reason == BLOCKED}
+    if job.overrides:
+        out["set"] = list(job.overrides)
     if ep.status != "ok":
         out["status"] = "failed"
         return out
@@ -447,17 +455,18 @@ def append_partial(out_dir: Path, r: dict) -> None:
 
 def resume_partial(out_dir: Path, jobs: list[Job]) -> dict[int, dict]:
     """{index into ``jobs``: episode line} of the jobs an interrupted run into ``out_dir``
-    finished: same planner, suite, seed, steps, time rule, checkpoint, commitment and guard,
-    status ok."""
+    finished: same planner, suite, seed, steps, time rule, checkpoint, commitment, guard and
+    ``--set`` items, status ok."""
     stored: dict[tuple[str, str], dict[tuple, dict]] = {}
     done: dict[int, dict] = {}
     for k, job in enumerate(jobs):
         key = (job.planner, job.suite)
         if key not in stored:
             stored[key] = {(int(r["seed"]), r.get("steps"), r.get("time_rule", "fixed"), r.get("checkpoint"),
-                            r.get("commitment"), r.get("guard")): r
+                            r.get("commitment"), r.get("guard"), tuple(r.get("set", ()))): r
                            for r in _read_episode_lines(partial_path(out_dir, *key), strict=False)}
-        r = stored[key].get((job.seed, job.steps, job.time_rule, job.checkpoint, job.commitment, job.guard))
+        r = stored[key].get((job.seed, job.steps, job.time_rule, job.checkpoint, job.commitment, job.guard,
+                             job.overrides))
         if r is not None and r.get("status") == "ok":
             done[k] = r
     return done
@@ -483,13 +492,13 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
         by.setdefault((r["planner"], r["suite"]), []).append(r)
     for (planner, suite), rs in list(by.items()):
         if planner == "sumo":
-            # The SUMO driver's reference episodes depend only on (seed, steps, time rule) and are
-            # reused across runs into one folder: keep the stored seeds this run did not touch, so
-            # a 10-seed run after a 20-seed one neither drops ten of them nor shrinks the row.
+            # The SUMO driver's reference episodes depend only on the seed and reference_kind and
+            # are reused across runs into one folder: keep the stored seeds this run did not touch,
+            # so a 10-seed run after a 20-seed one neither drops ten of them nor shrinks the row.
             seeds = {r["seed"] for r in rs}
-            kinds = {(r.get("steps"), r.get("time_rule", "fixed")) for r in rs}
+            kinds = {reference_kind(r) for r in rs}
             kept = [r for s, r in load_episodes(out_dir, planner, suite).items()
-                    if s not in seeds and (r.get("steps"), r.get("time_rule", "fixed")) in kinds]
+                    if s not in seeds and reference_kind(r) in kinds]
             by[(planner, suite)] = rs = rs + kept
             results = results + kept
     check_outputs(out_dir, list(by))
@@ -502,6 +511,12 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
     _write_text(out_dir / "results.md", md)
     _write_text(out_dir / "results.csv", table_csv)
     return summary
+
+
+def reference_kind(r: dict) -> tuple:
+    """What a SUMO-driver episode line depends on besides its scenario and seed: (steps, time
+    rule, ``--set`` items); a line that predates the time rule ran the fixed one."""
+    return r.get("steps"), r.get("time_rule", "fixed"), tuple(r.get("set", ()))
 
 
 def load_episodes(out_dir: Path, planner: str, suite: str) -> dict[int, dict]:
