@@ -1,7 +1,9 @@
 """The hard scenarios stage their events, checked from the episode's log: the red runner crosses
 its stop line on red while the ego has green, the blocker stands in the ego's lane for the whole
 episode, the cut-in begins at the stated bumper gap, the yellow comes at the stated time to the
-line.  The SUMO driver drives each (real libsumo, episodes cut short once the event is over)."""
+line, the parked truck hides the priority car from the ego's LiDAR until late, the oncoming
+stream crosses at its seeded gaps.  The SUMO driver drives each (real libsumo, episodes cut short
+once the event is over)."""
 
 from __future__ import annotations
 
@@ -15,7 +17,11 @@ import pytest
 import sumolib
 
 from nmp_sumo.sim.episode import run_episode
-from nmp_sumo.sim.hard import BLOCKER_ID, RUNNER_ID, HardEvent
+from nmp_sumo.config import DEFAULT_PRESET, get_preset
+from nmp_sumo.sensors.lidar.raycast import cast_sweep, cast_world_state
+from nmp_sumo.sensors.renderer import lidar_for_preset
+from nmp_sumo.sim.hard import (BLOCKER_ID, DENSE_LEFT, HIDDEN_ID, RUNNER_ID, STREAM_PREFIX, TRUCK_ID, HardEvent,
+                               hidden_lead, stream_schedule)
 from nmp_sumo.sim.nets import get_net
 from nmp_sumo.sim.scenarios import HARD, SCENARIOS, get_scenario, spec_for_scenario
 
@@ -23,9 +29,9 @@ from nmp_sumo.sim.scenarios import HARD, SCENARIOS, get_scenario, spec_for_scena
 STEPS = 330
 
 
-def _run(name: str, seed: int, tmp_path_factory):
+def _run(name: str, seed: int, tmp_path_factory, steps: int = STEPS):
     log = tmp_path_factory.mktemp(name) / "ep.parquet"
-    res = run_episode(spec_for_scenario(name, seed), seed, log, steps=STEPS)
+    res = run_episode(spec_for_scenario(name, seed), seed, log, steps=steps)
     assert res.status == "ok", res.reason
     df = pd.read_parquet(log)
     meta = json.loads(pq.read_metadata(log).metadata[b"nmp_sumo"])
@@ -50,7 +56,8 @@ def _link(meta: dict, tls: str, in_lane: str, out_edge: str) -> int:
 
 
 def test_hard_suite_names_its_scenarios():
-    assert HARD == ("hard_red_runner", "hard_blocker", "hard_cut_in", "hard_dilemma")
+    assert HARD == ("hard_red_runner", "hard_blocker", "hard_cut_in", "hard_dilemma", "hard_hidden",
+                    "hard_dense_left")
     for n in HARD:
         sc = get_scenario(n)
         assert sc.hard is not None and sc.tests and sc.success.describe()
@@ -67,6 +74,14 @@ def test_hard_event_checks_its_fields():
         HardEvent("cut_in", gap=0.0)
     with pytest.raises(ValueError, match="runner_yellow_at"):
         HardEvent("red_runner", runner_routes=(("N1J1", "J1S1"),), runner_yellow_at=3.0)
+    with pytest.raises(ValueError, match="hidden_route"):
+        HardEvent("hidden", truck_edge="CS")
+    with pytest.raises(ValueError, match="stream_route"):
+        HardEvent("dense_left", stream_route=("NC",))
+    with pytest.raises(ValueError, match="long_gap"):
+        HardEvent("dense_left", stream_route=("NC", "CS"), long_gap=(12.0, 9.0))
+    with pytest.raises(ValueError, match="long_gap_share"):
+        HardEvent("dense_left", stream_route=("NC", "CS"), long_gap_share=1.5)
 
 
 @pytest.fixture(scope="module")
@@ -174,6 +189,137 @@ def test_yellow_comes_at_the_stated_time_to_the_line(dilemma):
     assert 2.4 <= ttl <= 3.0, ttl  # the stated 2.75 s, within a step or two at its speed
     assert ego.speed[s] >= 8.0
     assert res.red_light_violations == 0  # the SUMO driver stops or clears the line on yellow
+
+
+LIDAR = lidar_for_preset(get_preset(DEFAULT_PRESET))  # the sensor the closed loop renders
+
+
+@pytest.fixture(scope="module")
+def hidden(tmp_path_factory):
+    """hard_hidden, seed 0, with the priority car's LiDAR points at the ego each step it is in
+    the net: (time [s], its distance to the ego [m], points, points were the truck not there)."""
+    seen: list[tuple[float, float, int, int]] = []
+
+    def on_step(st):
+        ids = [str(v) for v in st.actors.ids]
+        if HIDDEN_ID not in ids or TRUCK_ID not in ids or st.step % 2:  # every 0.2 s
+            return
+        i, k = ids.index(HIDDEN_ID), ids.index(TRUCK_ID)
+        sweep = cast_world_state(st, LIDAR, 0)
+        keep = np.arange(len(ids)) != k
+        a, e = st.actors, st.ego_index
+        bare = cast_sweep(a.boxes()[keep], np.asarray(a.height, float)[keep],
+                          (float(a.x[e]), float(a.y[e]), float(a.heading[e])), LIDAR, 0,
+                          exclude=int(np.flatnonzero(keep).tolist().index(e)))
+        j = int(np.flatnonzero(keep).tolist().index(i))
+        seen.append((st.time, math.hypot(a.x[i] - a.x[e], a.y[i] - a.y[e]), int(sweep.point_counts[i]),
+                     int(bare.point_counts[j])))
+
+    log = tmp_path_factory.mktemp("hard_hidden") / "ep.parquet"
+    res = run_episode(spec_for_scenario("hard_hidden", 0), 0, log, steps=HIDDEN_STEPS, on_step=on_step)
+    assert res.status == "ok", res.reason
+    return res, pd.read_parquet(log), seen
+
+
+HIDDEN_STEPS = 260  # the priority car has crossed the junction by then
+
+
+def test_truck_parks_at_the_corner_and_hides_the_priority_car_until_late(hidden):
+    res, df, seen = hidden
+    truck, car, ego = _vehicles(df, TRUCK_ID), _vehicles(df, HIDDEN_ID), _ego(df)
+    # parked for the whole episode: standing, off the lane (beside CS, on the left of the ego's
+    # approach SC at x = 1.65 m), a 10 m truck ending 2 m from the junction's edge (y = -12.6 m)
+    steps = np.sort(df[df.kind == "vehicle"].step.unique())
+    assert list(truck.index) == [int(x) for x in steps[steps >= truck.index[0]]]
+    parked = truck.iloc[1:]  # it parks at its first step on the lane
+    assert float(truck.speed.max()) == 0.0 and set(parked.lane) == {""}
+    assert float(np.ptp(parked.x)) < 0.01 and float(np.ptp(parked.y)) < 0.01
+    assert parked.x.iloc[0] == pytest.approx(-4.85, abs=0.05) and parked.y.iloc[0] == pytest.approx(-19.6, abs=0.1)
+    assert truck.length.iloc[0] == 10.0 and truck.height.iloc[0] > LIDAR.mount_height
+    assert len(car) > 0 and abs(len(seen) - len(car) / 2) <= 1, res.staged
+    t, dist, pts, bare = (np.array(c) for c in zip(*seen))
+    # the truck hides it: steps where, within the sensor's range, it has no LiDAR point at the
+    # ego while it would have more than 20 were the truck not there
+    by_truck = (dist < LIDAR.max_range) & (pts == 0) & (bare > 20)
+    assert by_truck.sum() >= 4, list(zip(t, dist.round(1), pts, bare))  # 0.8 s and more
+    # until late: once hidden, the ego sees it again only in its last second before its stop line
+    # (x = -9.3 m, at 13.9 m/s)
+    again = np.flatnonzero((pts > 0) & (np.arange(len(t)) > np.flatnonzero(by_truck)[0]))
+    assert len(again) > 0
+    s_again = car.index[np.abs(car.time - t[again[0]]) < 1e-6][0]
+    assert car.x[s_again] > -9.3 - 13.9, (t[again[0]], car.x[s_again])
+    # it arrives when the ego does: it passes the junction while the ego is within 15 m of its line
+    cross = car.index[car.lane.str.startswith(":C_")][0]
+    assert ego.y[cross] + 0.5 * ego.length[cross] > -12.6 - 15.0
+    # and the SUMO driver yields to it: no collision, it does not enter before the car has passed
+    assert not res.ego_collisions
+    entered = ego.index[ego.lane.str.startswith(":C_")]
+    assert len(entered) == 0 or entered[0] > cross
+
+
+def test_hidden_lead_is_seeded():
+    ev = get_scenario("hard_hidden").hard
+    leads = [hidden_lead(ev, s) for s in range(50)]
+    assert leads[:3] == [hidden_lead(ev, s) for s in range(3)]
+    assert len(set(leads)) == 50 and min(leads) >= ev.hidden_lead[0] and max(leads) <= ev.hidden_lead[1]
+
+
+def test_stream_schedule_is_seeded_and_mostly_short():
+    ev = get_scenario("hard_dense_left").hard
+    g0, l0 = stream_schedule(ev, 0)
+    g0b, l0b = stream_schedule(ev, 0)
+    assert g0.tobytes() == g0b.tobytes() and l0.tobytes() == l0b.tobytes()
+    g1, _ = stream_schedule(ev, 1)
+    assert g0.tobytes() != g1.tobytes()
+    gaps = np.concatenate([stream_schedule(ev, s)[0][1:] for s in range(200)])
+    long = gaps >= ev.long_gap[0]
+    assert np.all(long | ((gaps >= ev.short_gap[0]) & (gaps <= ev.short_gap[1])))
+    assert 0.15 < long.mean() < 0.35  # about one gap in four can be taken
+    for s in range(20):
+        g, lanes = stream_schedule(ev, s)
+        assert g[0] == 0.0 and g.sum() <= ev.stream_for
+        close = g[1:] < ev.same_lane_gap
+        assert np.all(lanes[1:][close] != lanes[:-1][close])  # a close follower is in the next lane
+    assert HardEvent(DENSE_LEFT, stream_route=("NC", "CS"), long_gap_share=0.0).kind == DENSE_LEFT
+
+
+DENSE_STEPS = 360  # the stream's first 26 s have crossed by then
+
+
+@pytest.fixture(scope="module")
+def dense_left(tmp_path_factory):
+    return _run("hard_dense_left", 0, tmp_path_factory, steps=DENSE_STEPS)
+
+
+def test_oncoming_stream_crosses_at_its_seeded_gaps(dense_left):
+    res, df, _ = dense_left
+    ev = get_scenario("hard_dense_left").hard
+    gaps, lanes = stream_schedule(ev, 0)
+    v = df[(df.kind == "vehicle") & ~df.is_ego].sort_values("step")
+    # every car's first step on the junction coming from the oncoming approach's stop-line edge
+    prev = v.groupby("id").lane.shift()
+    entry = v[v.lane.str.startswith(":C_") & prev.str.startswith("NC.bay_")].groupby("id").time.first()
+    stream = entry[entry.index.str.startswith(STREAM_PREFIX)]
+    n = len(stream)  # the cars that crossed within the episode: the first n of the schedule
+    assert n >= 4 and n <= len(gaps), res.staged
+    order = [f"{STREAM_PREFIX}{k}" for k in range(n)]
+    crossed = stream[order].to_numpy()
+    assert np.all(np.abs(np.diff(crossed) - gaps[1:n]) < 0.35), (np.diff(crossed), gaps)
+    assert (gaps[1:n] >= ev.long_gap[0]).any() and (gaps[1:n] <= ev.short_gap[1]).any()
+    for k in range(n):  # in its scheduled lane
+        assert (v[v.id == order[k]].lane == f"NC.bay_{lanes[k]}").any()
+    # while it lasts it is the only oncoming traffic
+    others = entry[~entry.index.str.startswith(STREAM_PREFIX)]
+    assert not ((others > crossed[0]) & (others < crossed[-1])).any(), others
+    # the SUMO driver turns in a long gap (it leaves its waiting point on the junction, :C_11,
+    # for the lane across the stream, :C_18) and hits nobody
+    ego = _ego(df)
+    turn = ego.time[ego.lane.str.startswith(":C_18")]
+    assert len(turn) > 0
+    t_turn = float(turn.iloc[0])
+    before, after = crossed[crossed <= t_turn], crossed[crossed > t_turn]
+    assert len(before) > 0 and len(after) > 0 and after[0] - before[-1] >= ev.long_gap[0] - 0.5
+    assert not res.ego_collisions
 
 
 def test_the_hard_suite_group_expands_to_the_hard_scenarios():

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from nmp_sumo.errors import UserError
-from nmp_sumo.sim.hard import BLOCKER, CUT_IN, DILEMMA, RED_RUNNER, HardEvent
+from nmp_sumo.sim.hard import BLOCKER, CUT_IN, DENSE_LEFT, DILEMMA, HIDDEN, RED_RUNNER, HardEvent
 from nmp_sumo.sim.nets import BundledNet, check_sumo_file, get_net, nets_root, sumocfg_inputs
 from nmp_sumo.sim.session import MIX_VTYPE, SumoInputs
 from nmp_sumo.sim.window import TimeWindow, WarmupConfig, routes_window, sumocfg_window
@@ -175,6 +175,15 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
     Scenario("hard_dilemma", "the ego's green turns yellow 2.75 s before its stop line at its speed "
              "(the dilemma zone): stop or clear the line before red", "arterial", ("corridor",),
              duration=60.0, route_edges=_HARD_ROUTE, depart_time=_HARD_DEPART, hard=HardEvent(DILEMMA)),
+    Scenario("hard_hidden", "a truck parked at the corner of the unsignalised junction hides the "
+             "priority road's traffic from the left until the ego is a few metres from its line; a "
+             "priority car comes as the ego arrives (seeded timing): yield to it before turning left",
+             "priority_junction", ("minor_to_major",), duration=60.0,
+             depart_time=45.0, hard=HardEvent(HIDDEN, truck_edge="CS", hidden_route=("WC", "CE"))),
+    Scenario("hard_dense_left", "an unprotected left turn on a permissive green across a dense "
+             "oncoming stream: seeded gaps, most of 1.6-3 s, about one in four of 9-12 s",
+             "unprotected_left", ("left_turn",), duration=60.0, depart_time=60.0,
+             hard=HardEvent(DENSE_LEFT, stream_route=("NC", "NC.bay", "CS"), green_for=60.0)),
 )}
 
 # the real-city scenarios, one per bundled city (the ``real_city`` suite of ``drive``)
