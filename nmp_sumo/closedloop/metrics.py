@@ -63,8 +63,9 @@ import numpy as np
 
 from nmp_sumo.config import GridConfig, get_preset
 from nmp_sumo.geometry import boxes_overlap, world_to_ego
-from nmp_sumo.dataset.conflicts import (connection_lanes, connection_path, junction_entries, link_of,
-                                        link_state, must_yield, priority_vehicles, signal_states, track)
+from nmp_sumo.dataset.conflicts import (ENCOUNTER_HORIZON, connection_lanes, connection_path, junction_entries,
+                                        link_of, link_state, must_yield, priority_vehicles, signal_states,
+                                        track)
 from nmp_sumo.dataset.yield_rule import Encounter, YieldRuleConfig, conflict_area, encounter, is_failure
 from nmp_sumo.sensors.hdmap.polyline import segments_intersect
 from nmp_sumo.sensors.hdmap.queries import RED_STATES, MapQueries
@@ -73,7 +74,6 @@ from nmp_sumo.sim.state import Collision, WorldState
 
 STOPPED_SPEED = 0.05  # [m/s] nuPlan's stopped threshold
 TTC_THRESHOLD = 0.95  # [s] nuPlan time_to_collision_within_bound
-ENCOUNTER_HORIZON = 5.0  # [s] priority vehicles entering the junction up to this long after the ego left it
 MAX_OVERSPEED = 2.23  # [m/s] nuPlan max_overspeed_value_threshold
 COMFORT = {  # nuPlan ego_is_comfortable bounds
     "min_lon_accel": -4.05, "max_lon_accel": 2.40, "max_abs_lat_accel": 4.89,
@@ -303,7 +303,8 @@ def yield_encounters(states, vm: VectorMap, horizon: float = ENCOUNTER_HORIZON) 
         e_on = connection_lanes(vm, c, e_via)
         window = range(max(0, k - pad), min(len(states), k_exit + pad))
         ego = states[k].ego
-        for i, j, vid, oc in priority_vehicles(states, index, vm, ego_id, c, k, [i for i in window if i >= k - 1]):
+        for i, j, vid, oc in priority_vehicles(states, index, vm, ego_id, c, k,
+                                                range(max(window.start, k - 1), window.stop)):
             a = states[i].actors
             o_path, o_from_len, o_via = connection_path(vm, oc)
             o_internal = np.concatenate([vm.lane_polyline(v) for v in o_via])

@@ -1,6 +1,11 @@
 """The torch-side view of a dataset directory: :func:`open_dataset` -> :class:`NMPDataset` of
 :class:`nmp_sumo.dataset.sample.Sample` (the training contract), split by episode.
 
+Each sample's :class:`RuleContext` carries its yield situation
+(:class:`~nmp_sumo.dataset.conflicts.YieldContext`), found from the episode's log and the net's
+vector map the first time a sample of that episode is read, then kept for the process (a few
+arrays per sample near a junction, none elsewhere).
+
 Every shard is checked against the manifest (size + sha256) the first time it is opened; a
 mismatch is a :class:`UserError` naming the file and how to regenerate it — never a silently
 skipped episode, never a wrong tensor.
@@ -9,18 +14,22 @@ skipped episode, never a wrong tensor.
 from __future__ import annotations
 
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from nmp_sumo.config import Preset
+from nmp_sumo.dataset.conflicts import NO_YIELD, YieldContext, yield_contexts
 from nmp_sumo.dataset.store import Shard, read_manifest, verify_file
 from nmp_sumo.errors import UserError
 from nmp_sumo.sim.log import EpisodeLog, read_log
 from nmp_sumo.sim.nets import nets_root
 from nmp_sumo.dataset.sample import Sample
+from nmp_sumo.sensors.hdmap.vector import VectorMap, load_vector_map
 from nmp_sumo.sim.state import SignalLink, WorldState
+
+_VECTOR_MAPS: dict[str, VectorMap] = {}  # per process: one vector map per net
 
 
 @dataclass(frozen=True)
@@ -31,12 +40,25 @@ class RuleContext:
     pose: tuple[float, float, float]  # ego pose [x, y, heading] in the world at t = 0
     ego_size: tuple[float, float]  # (length, width) [m]
     signals: tuple[SignalLink, ...]  # the signal states at t = 0
+    yield_context: YieldContext = NO_YIELD  # vehicles with priority over the yielding links ahead
+
+    def without_yield(self) -> "RuleContext":
+        """The same context with no yield situation (the yield term of gamma switched off)."""
+        return replace(self, yield_context=NO_YIELD)
 
 
 def resolve_net(stored: str) -> Path:
     if stored.startswith("sumo_nets/"):
         return nets_root() / stored[len("sumo_nets/"):]
     return Path(stored)
+
+
+def vector_map_for(net: str) -> VectorMap:
+    """The vector map of a stored net path (read once per process)."""
+    vm = _VECTOR_MAPS.get(net)
+    if vm is None:
+        vm = _VECTOR_MAPS[net] = load_vector_map(resolve_net(net))
+    return vm
 
 
 class NMPDataset:
@@ -73,6 +95,7 @@ class NMPDataset:
         self._logs: OrderedDict[str, EpisodeLog] = OrderedDict()
         self._max_open = max_open
         self._signal_steps: dict[str, dict[int, tuple[SignalLink, ...]]] = {}
+        self._yield: dict[str, dict[tuple[int, str], YieldContext]] = {}
 
     def __len__(self) -> int:
         return int(self._offsets[-1])
@@ -125,6 +148,25 @@ class NMPDataset:
             self._signal_steps[episode] = per_step
         return per_step.get(int(step), ())
 
+    def yield_context(self, episode: str, step: int, ego_id: str) -> YieldContext:
+        """The yield situation of the sample of ``ego_id`` at ``step``
+        (:func:`nmp_sumo.dataset.conflicts.yield_contexts`; every sample of the episode is done at
+        once from its log, then kept)."""
+        per = self._yield.get(episode)
+        if per is None:
+            lg = self.log(episode)
+            labels = self.shard(episode).labels
+            samples = sorted(set(zip(np.asarray(labels["step"]).tolist(), map(str, labels["ego_id"]))))
+            states = [lg.world_state(int(s)) for s in lg.steps]
+            routes = dict(lg.meta.get("routes", {}))
+            ego = lg.meta.get("ego") or {}
+            if ego.get("id"):
+                routes.setdefault(ego["id"], ego.get("route_edges", []))
+            per = yield_contexts(states, vector_map_for(self._records[episode]["net"]), samples, routes,
+                                 self.time, self.grid.x_max)
+            self._yield[episode] = per
+        return per.get((int(step), str(ego_id)), NO_YIELD)
+
     def net(self, key: tuple) -> Path:
         return resolve_net(self._records[key[0]]["net"])
 
@@ -142,7 +184,8 @@ class NMPDataset:
         size = (float(L["ego_size"][s][0]), float(L["ego_size"][s][1]))
         step = int(L["step"][s])
         key = (episode, step, str(L["ego_id"][s]))
-        ctx = RuleContext(self._records[episode]["net"], pose, size, self.signals(episode, step))
+        ctx = RuleContext(self._records[episode]["net"], pose, size, self.signals(episode, step),
+                          self.yield_context(episode, step, key[2]))
         return Sample(
             inputs=sh.inputs(s),
             gt_boxes=L["boxes"][s, :k], gt_valid=L["valid"][s, :k], gt_points=L["points"][s, :k],
@@ -159,7 +202,7 @@ class NMPDataset:
 
     def __getstate__(self):  # DataLoader workers: reopen files in the worker
         d = dict(self.__dict__)
-        d["_open"], d["_logs"], d["_signal_steps"] = OrderedDict(), OrderedDict(), {}
+        d["_open"], d["_logs"], d["_signal_steps"], d["_yield"] = OrderedDict(), OrderedDict(), {}, {}
         return d
 
 

@@ -51,6 +51,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nmp_sumo.sensors.hdmap.polyline import segments_intersect
+
 PET_THRESHOLD = 1.5  # [s] critical post-encroachment time (Peesapati et al. 2018)
 DRAC_THRESHOLD = 3.35  # [m/s^2] conflict deceleration rate to avoid the crash (Archer 2005)
 
@@ -217,3 +219,193 @@ def conflict_area(path_a: np.ndarray, path_b: np.ndarray, half_widths: float,
     if ra is None or rb is None:
         return None
     return ra[0], ra[1], rb[0], rb[1]
+
+
+def conflict_areas(paths: np.ndarray, other: np.ndarray, half_widths: float,
+                   spacing: float = 0.25) -> np.ndarray:
+    """:func:`conflict_area` of each of ``N`` paths ``(N, K, 2)`` [m] with one path ``other``
+    ``(P, 2)``, vectorised: ``(N, 4)`` rows ``(a_in, a_out, b_in, b_out)`` [m] (``a`` on
+    ``paths[n]``, ``b`` on ``other``), NaN where the paths never come within ``half_widths``."""
+    if not half_widths > 0:
+        raise ValueError(f"half_widths: must be positive [m], got {half_widths}")
+    pa = np.asarray(paths, dtype=np.float64)
+    pb = np.asarray(other, dtype=np.float64).reshape(-1, 2)
+    if pa.ndim != 3 or pa.shape[2] != 2 or pa.shape[1] < 2:
+        raise ValueError(f"paths: must be (N, K >= 2, 2), got shape {pa.shape}")
+    n, k = pa.shape[:2]
+    out = np.full((n, 4), np.nan)
+    if n == 0:
+        return out
+    # only paths whose polyline comes within reach of other's can conflict (exact: the samples
+    # lie on the polylines)
+    rows = np.flatnonzero(_polyline_distance(pa, pb) <= half_widths)
+    if len(rows) == 0:
+        return out
+    pa = pa[rows]
+    # b -> a: other resampled once, against every path's segments
+    sb, qb = _resample(pb, spacing)
+    near_b = _dist_to_polyline(np.broadcast_to(qb, (len(rows),) + qb.shape), pa) <= half_widths  # (m, Q)
+    m = len(rows)
+    # a -> b: each path resampled as _resample does (its own count of points), padded
+    seg = np.linalg.norm(np.diff(pa, axis=1), axis=2)  # (m, K-1)
+    cum = np.concatenate([np.zeros((m, 1)), np.cumsum(seg, axis=1)], axis=1)  # (m, K)
+    total = cum[:, -1]
+    cnt = np.maximum(np.ceil(total / spacing).astype(np.int64), 1) + 1  # (m,)
+    j = np.arange(int(cnt.max()))
+    valid = j[None] < cnt[:, None]
+    s = np.where(valid, total[:, None] * (j[None] / np.maximum(cnt[:, None] - 1, 1)), 0.0)
+    s = np.minimum(s, total[:, None])
+    seg_i = np.clip((s[:, :, None] >= cum[:, None, 1:-1]).sum(-1), 0, k - 2)  # (m, M)
+    r = np.arange(m)[:, None]
+    c0, sl = cum[r, seg_i], seg[r, seg_i]
+    f = np.where(sl > 0, (s - c0) / np.where(sl > 0, sl, 1.0), 0.0)
+    p0, p1 = pa[r, seg_i], pa[r, seg_i + 1]
+    pts = p0 + f[..., None] * (p1 - p0)  # (m, M, 2)
+    # only points inside other's box + reach can be near it
+    cand = valid & np.all((pts >= pb.min(axis=0) - half_widths) & (pts <= pb.max(axis=0) + half_widths), axis=-1)
+    near_a = np.zeros_like(cand)
+    if cand.any():
+        near_a[cand] = _dist_to_polyline(pts[cand][None], pb[None])[0] <= half_widths
+    hit = near_a.any(1)
+    if not hit.any():
+        return out
+    first_a = np.argmax(near_a, axis=1)
+    last_a = near_a.shape[1] - 1 - np.argmax(near_a[:, ::-1], axis=1)
+    first_b = np.argmax(near_b, axis=1)
+    last_b = near_b.shape[1] - 1 - np.argmax(near_b[:, ::-1], axis=1)
+    rr = np.arange(m)
+    res = np.stack([s[rr, first_a], s[rr, last_a], sb[first_b], sb[last_b]], axis=1)
+    out[rows[hit]] = res[hit]
+    return out
+    # a -> b: each path resampled as _resample does (its own count of points), padded
+    seg = np.linalg.norm(np.diff(pa, axis=1), axis=2)  # (N, K-1)
+    cum = np.concatenate([np.zeros((n, 1)), np.cumsum(seg, axis=1)], axis=1)  # (N, K)
+    total = cum[:, -1]
+    cnt = np.maximum(np.ceil(total / spacing).astype(np.int64), 1) + 1  # (N,)
+    j = np.arange(int(cnt.max()))
+    valid = j[None] < cnt[:, None]
+    s = np.where(valid, total[:, None] * (j[None] / np.maximum(cnt[:, None] - 1, 1)), 0.0)
+    s = np.minimum(s, total[:, None])
+    seg_i = np.clip((s[:, :, None] >= cum[:, None, 1:-1]).sum(-1), 0, k - 2)  # (N, M)
+    c0 = np.take_along_axis(cum, seg_i, axis=1)
+    sl = np.take_along_axis(seg, seg_i, axis=1)
+    f = np.where(sl > 0, (s - c0) / np.where(sl > 0, sl, 1.0), 0.0)
+    p0 = np.take_along_axis(pa, seg_i[..., None], axis=1)
+    p1 = np.take_along_axis(pa, seg_i[..., None] + 1, axis=1)
+    pts = p0 + f[..., None] * (p1 - p0)  # (N, M, 2)
+    # b -> a: other resampled once, against every path's segments
+    sb, qb = _resample(pb, spacing)
+    near_b = _dist_to_polyline(np.broadcast_to(qb, (n,) + qb.shape), pa) <= half_widths  # (N, Q)
+    # a -> b, only where it can be near: rows that b reaches, points inside other's box + reach
+    cand = valid & near_b.any(1)[:, None]
+    cand &= np.all((pts >= pb.min(axis=0) - half_widths) & (pts <= pb.max(axis=0) + half_widths), axis=-1)
+    near_a = np.zeros_like(cand)
+    if cand.any():
+        near_a[cand] = _dist_to_polyline(pts[cand][None], pb[None])[0] <= half_widths
+    hit = near_a.any(1) & near_b.any(1)
+    if not hit.any():
+        return out
+    first_a = np.argmax(near_a, axis=1)
+    last_a = near_a.shape[1] - 1 - np.argmax(near_a[:, ::-1], axis=1)
+    first_b = np.argmax(near_b, axis=1)
+    last_b = near_b.shape[1] - 1 - np.argmax(near_b[:, ::-1], axis=1)
+    rows = np.arange(n)
+    out[hit, 0] = s[rows, first_a][hit]
+    out[hit, 1] = s[rows, last_a][hit]
+    out[hit, 2] = sb[first_b][hit]
+    out[hit, 3] = sb[last_b][hit]
+    return out
+
+
+def _polyline_distance(pa: np.ndarray, pb: np.ndarray) -> np.ndarray:
+    """Distance [m] between each polyline ``pa (N, K, 2)`` and the polyline ``pb (P, 2)``: ``(N,)``
+    (0 where they cross; else the least endpoint-to-segment distance)."""
+    a0, a1 = pa[:, :-1, None], pa[:, 1:, None]  # (N, K-1, 1, 2)
+    b0, b1 = pb[None, None, :-1], pb[None, None, 1:]  # (1, 1, P-1, 2)
+    cross = segments_intersect(a0, a1, b0, b1).any(axis=(1, 2))
+
+    def point_seg(q, s0, s1):
+        d = s1 - s0
+        u = np.clip(np.sum((q - s0) * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-12), 0.0, 1.0)
+        return np.sqrt(np.sum((q - (s0 + u[..., None] * d)) ** 2, axis=-1))
+    d = np.minimum(np.minimum(point_seg(a0, b0, b1), point_seg(a1, b0, b1)),
+                   np.minimum(point_seg(b0, a0, a1), point_seg(b1, a0, a1))).min(axis=(1, 2))
+    return np.where(cross, 0.0, d)
+
+
+def _dist_to_polyline(pts: np.ndarray, lines: np.ndarray) -> np.ndarray:
+    """Distance [m] of points ``(N, M, 2)`` to polylines ``(N or 1, P, 2)``: ``(N, M)``."""
+    a, b = lines[:, None, :-1], lines[:, None, 1:]  # (N, 1, P-1, 2)
+    ab = b - a
+    q = pts[:, :, None, :]
+    u = np.clip(np.sum((q - a) * ab, axis=-1) / np.maximum(np.sum(ab * ab, axis=-1), 1e-12), 0.0, 1.0)
+    return np.sqrt(np.sum((q - (a + u[..., None] * ab)) ** 2, axis=-1)).min(axis=-1)
+
+
+@dataclass(frozen=True)
+class Encounters:
+    """:class:`Encounter` of each of ``N`` ego tracks with one other vehicle, as ``(N,)`` arrays,
+    with the ego's entry time (:func:`encounters`)."""
+
+    ego_entered_first: np.ndarray  # (N,) bool
+    pet: np.ndarray  # (N,) [s]
+    drac: np.ndarray  # (N,) [m/s^2]
+    drac_kinematic: np.ndarray  # (N,) [m/s^2]
+    drac_applied: np.ndarray  # (N,) [m/s^2]
+    entry_time: np.ndarray  # (N,) [s] the ego's front reaching its area; NaN if never
+
+
+def _first_crossings(t: np.ndarray, x: np.ndarray, level: np.ndarray) -> np.ndarray:
+    """:func:`_first_crossing` of each row: ``t (K,)``, ``x (N, K)``, ``level (N,)`` -> ``(N,)``."""
+    above = x >= level[:, None]
+    has = above.any(axis=1)
+    i = np.argmax(above, axis=1)
+    rows = np.arange(len(x))
+    x0, x1 = x[rows, np.maximum(i - 1, 0)], x[rows, i]
+    f = np.where(x1 > x0, (level - x0) / np.where(x1 > x0, x1 - x0, 1.0), 1.0)
+    t0, t1 = t[np.maximum(i - 1, 0)], t[i]
+    out = np.where(i == 0, t[0], t0 + f * (t1 - t0))
+    return np.where(has, out, np.nan)
+
+
+def encounters(t: np.ndarray, s: np.ndarray, length: float, area_in: np.ndarray, area_out: np.ndarray,
+               other: ConflictTrack, other_in: np.ndarray, other_out: np.ndarray) -> Encounters:
+    """:func:`encounter` of ``N`` ego tracks at the times ``t (T,)`` [s] (arclengths ``s (N, T)`` [m]
+    along their own paths, box length ``length`` [m], conflict areas ``[area_in, area_out] (N,)``)
+    with ``other`` (its own ``area_in``/``area_out`` replaced by ``other_in``, ``other_out (N,)``:
+    the conflict area differs per ego track), vectorised.  Row ``n`` equals ``encounter`` of the
+    tracks built from row ``n``."""
+    t = np.asarray(t, np.float64)
+    s = np.asarray(s, np.float64).reshape(-1, len(t))
+    n = len(s)
+    e_in = _first_crossings(t, s + 0.5 * length, np.asarray(area_in, np.float64))
+    e_out = _first_crossings(t, s - 0.5 * length, np.asarray(area_out, np.float64))
+    front = other.s + 0.5 * other.length
+    o_in = _first_crossings(other.t, np.broadcast_to(front, (n, len(front))), np.asarray(other_in, np.float64))
+    first = ~np.isnan(e_in) & (np.isnan(o_in) | ~(o_in < e_in))
+    pet = np.where(np.isnan(o_in), np.nan, np.where(np.isnan(e_out), 0.0, np.maximum(0.0, o_in - e_out)))
+    # kinematic: the stopping deceleration at the ego's entry, from the other's interpolated state
+    within = (other.t[0] <= e_in) & (e_in <= other.t[-1])
+    e_at = np.where(within, e_in, other.t[0])
+    d = np.asarray(other_in, np.float64) - (np.interp(e_at, other.t, other.s) + 0.5 * other.length)
+    v = np.interp(e_at, other.t, other.v)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        kin = np.where(d > 1e-6, v * v / (2.0 * np.where(d > 1e-6, d, 1.0)), np.where(v > 0, np.inf, 0.0))
+    kin = np.where(within, kin, 0.0)
+    # applied: the hardest logged braking from the ego's entry until the other arrives or the ego
+    # has left (whichever is first)
+    end = np.fmin(np.where(np.isnan(o_in), np.inf, o_in), np.where(np.isnan(e_out), np.inf, e_out))
+    during = (other.t[None] >= e_in[:, None]) & (other.t[None] <= end[:, None])
+    hardest = np.where(during, other.accel[None], np.inf).min(axis=1)
+    applied = np.where(during.any(axis=1), np.maximum(0.0, -hardest), 0.0)
+    nan = np.full(n, np.nan)
+    return Encounters(first, np.where(first, pet, nan), np.where(first, np.maximum(kin, applied), nan),
+                      np.where(first, kin, nan), np.where(first, applied, nan), e_in)
+
+
+def failures(enc: Encounters, cfg: YieldRuleConfig = YieldRuleConfig()) -> np.ndarray:
+    """:func:`is_failure` of each row of ``enc``: ``(N,)`` bool."""
+    with np.errstate(invalid="ignore"):
+        pet_bad = ~np.isnan(enc.pet) & (enc.pet < cfg.pet_threshold)
+        drac_bad = ~np.isnan(enc.drac) & (enc.drac > cfg.drac_threshold)
+    return enc.ego_entered_first & (pet_bad | drac_bad)

@@ -18,7 +18,8 @@ ego's pose, so its term is the same constant for all of them.  Negatives come fr
 with probability ``p_random_init`` a negative ignores the ego's initial speed (a speed drawn from
 ``U[0, random_init_speed]`` replaces it).  Violations: collision of the ego box with another
 vehicle's ground-truth box at ``t`` (here), plus whatever a caller's :data:`ViolationFn` returns
-(red stop line, solid yellow line, off-road: the map module).
+(red stop line, solid yellow line, off-road, failure to yield: :mod:`nmp_sumo.dataset.rules`;
+``yield_violations=False`` hands it the sample's context without its yield situation).
 
 ``violation_weight`` (default 0: the paper's loss exactly) adds a term that is not in the paper,
 the *located violation* term, per sample
@@ -49,6 +50,7 @@ from nmp_sumo.model.anchors import AnchorTargets
 from nmp_sumo.config import GridConfig, TimeConfig
 from nmp_sumo.geometry import hits_over_time
 from nmp_sumo.model.network import NMPOutput
+from nmp_sumo.dataset.loader import RuleContext
 from nmp_sumo.dataset.sample import Batch
 from nmp_sumo.model.sampler import SamplerConfig, sample_trajectories, waypoint_costs
 
@@ -77,6 +79,9 @@ class LossConfig:
     use_gamma: bool = True  # False: the "no penalty" ablation
     collision_margin: float = 0.0  # [m] SAT margin of the collision violation (>= 0: overlap by more)
     violation_weight: float = 0.0  # weight of the located violation term (not in the paper; 0 = off)
+    # gamma charges a failure to yield (the closed loop's PET / DRAC rule, :mod:`nmp_sumo.dataset.rules`);
+    # off by default: it costs several times the other map rules on samples near a yielding link
+    yield_violations: bool = False
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -98,6 +103,8 @@ class LossConfig:
             raise ValueError(f"num_negatives: must be >= 1, got {self.num_negatives}")
         if not 0 <= self.p_random_init <= 1:
             raise ValueError(f"p_random_init: must be in [0, 1], got {self.p_random_init}")
+        if not isinstance(self.yield_violations, bool):
+            raise ValueError(f"yield_violations: must be true or false, got {self.yield_violations!r}")
 
 
 @dataclass
@@ -237,7 +244,10 @@ def sample_negatives(batch: Batch, time: TimeConfig, cfg: LossConfig, seeds: lis
         viol = collision_violations(tr.xy, tr.heading, batch.ego_size[b].tolist(), boxes[b],
                                     valid[b], cfg.collision_margin)
         if violation_fn is not None:
-            viol |= np.asarray(violation_fn(batch.violation_context[b], tr.xy, tr.heading), bool)
+            ctx = batch.violation_context[b]
+            if not cfg.yield_violations and isinstance(ctx, RuleContext):
+                ctx = ctx.without_yield()
+            viol |= np.asarray(violation_fn(ctx, tr.xy, tr.heading), bool)
         xs.append(tr.xy)
         hs.append(tr.heading)
         vs.append(viol)
