@@ -14,7 +14,9 @@ def test_real_city_expands_to_the_bundled_cities():
     assert len(REAL_CITY) == 3
     a = build_parser().parse_args(["--planner", "pdm", "--suite", "hard", "--episodes", "1", "--seed", "0",
                                    "--out", "x"])
-    assert [s.name for s in _suites(a)] == list(HARD) and len(HARD) == 4
+    assert [s.name for s in _suites(a)] == list(HARD)
+    assert set(HARD) == {"hard_red_runner", "hard_blocker", "hard_cut_in", "hard_dilemma", "hard_hidden",
+                         "hard_dense_left"}
 
 
 def test_a_drive_record_names_the_junctions_of_a_random_route():
