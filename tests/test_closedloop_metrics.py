@@ -16,13 +16,12 @@ from nmp_sumo.closedloop.metrics import (ACTIVE_FRONT, ACTIVE_LATERAL, ACTIVE_RE
                                          episode_metrics, failures_to_yield, pet_drac, red_light_violations,
                                          trace_from_log, yield_encounters)
 from nmp_sumo.dataset.yield_rule import conflict_area
-from nmp_sumo.planning.route import via_chain
 from nmp_sumo.sensors.hdmap.polyline import polyline_length
 from nmp_sumo.closedloop.scores import cls_score, driving_score
 from nmp_sumo.sensors.hdmap.queries import MapQueries
-from nmp_sumo.sensors.hdmap.vector import load_vector_map
+from nmp_sumo.sensors.hdmap.vector import load_vector_map, via_chain
 from nmp_sumo.sim.log import LogWriter, read_log
-from nmp_sumo.sim.state import Actors, Collision, EgoState, SignalLink, WorldState
+from nmp_sumo.sim.state import Actors, EgoState, SignalLink, WorldState
 
 FIX = Path(__file__).parent / "fixtures" / "hdmap"
 

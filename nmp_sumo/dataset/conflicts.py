@@ -43,42 +43,13 @@ import numpy as np
 from nmp_sumo.config import TimeConfig
 from nmp_sumo.dataset.yield_rule import ConflictTrack, arclength_on_path
 from nmp_sumo.sensors.hdmap.polyline import polyline_length
-from nmp_sumo.sensors.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
+from nmp_sumo.sensors.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap, junction_of, via_chain
 from nmp_sumo.sim.state import SignalLink
 
 ENCOUNTER_HORIZON = 5.0  # [s] priority vehicles entering the junction up to this long after the ego left it
 
 
 @functools.lru_cache(maxsize=65536)
-def junction_of(lane_id: str) -> str:
-    """``':C_9_0'`` -> ``'C'`` (internal lane ids are ``:<junction>_<link>_<k>``)."""
-    if not lane_id.startswith(":"):
-        return ""
-    parts = lane_id[1:].rsplit("_", 2)
-    return parts[0] if len(parts) == 3 else ""
-
-
-def via_chain(vm: VectorMap, c: int) -> list[int]:
-    """The internal lanes of connection ``c`` up to its target lane, in order."""
-    out: list[int] = []
-    v = int(vm.link_via[c])
-    guard = 0
-    while v >= 0 and vm.lane_kind[v] == INTERNAL and guard < 16:
-        out.append(v)
-        guard += 1
-        nxt = -1
-        for c2 in vm.links_from.get(v, ()):
-            via2, to2 = int(vm.link_via[c2]), int(vm.link_to[c2])
-            if via2 >= 0 and vm.lane_kind[via2] == INTERNAL:
-                nxt = via2
-                break
-            if to2 >= 0 and vm.lane_kind[to2] == INTERNAL:
-                nxt = to2
-                break
-        v = nxt
-    return out
-
-
 def signal_states(signals: Iterable[SignalLink]) -> dict[tuple[str, int], str]:
     """``{(tls_id, link_index): state}`` of one step's signals."""
     return {(s.tls_id, s.link_index): s.state for s in signals}

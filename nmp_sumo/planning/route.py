@@ -22,7 +22,7 @@ from typing import Sequence
 
 import numpy as np
 
-from nmp_sumo.sensors.hdmap.vector import INTERNAL, YIELD_STATES, VectorMap
+from nmp_sumo.sensors.hdmap.vector import YIELD_STATES, VectorMap, junction_of, via_chain
 
 
 @dataclass(frozen=True)
@@ -119,14 +119,6 @@ class RoutePath:
         return s, lat
 
 
-def junction_of(lane_id: str) -> str:
-    """``':C_9_0'`` -> ``'C'`` (internal lane ids are ``:<junction>_<link>_<k>``)."""
-    if not lane_id.startswith(":"):
-        return ""
-    parts = lane_id[1:].rsplit("_", 2)
-    return parts[0] if len(parts) == 3 else ""
-
-
 def _good_lanes(vm: VectorMap, route_edges: Sequence[str]) -> list[list[int]]:
     """Per edge, the drivable lanes from which the next edge's usable lanes are reached without
     a lane change; where no lane of an edge reaches them, every lane that reaches the next edge
@@ -161,27 +153,6 @@ def _lane_change(a: np.ndarray, b: np.ndarray, start: float = 0.1, end: float = 
     w = np.clip((u - start) / (end - start), 0.0, 1.0)
     w = w * w * (3 - 2 * w)
     return (1 - w)[:, None] * resample(a, u) + w[:, None] * resample(b, u)
-
-
-def via_chain(vm: VectorMap, c: int) -> list[int]:
-    """The internal lanes of connection ``c`` up to its target lane, in order."""
-    out: list[int] = []
-    v = int(vm.link_via[c])
-    guard = 0
-    while v >= 0 and vm.lane_kind[v] == INTERNAL and guard < 16:
-        out.append(v)
-        guard += 1
-        nxt = -1
-        for c2 in vm.links_from.get(v, ()):
-            via2, to2 = int(vm.link_via[c2]), int(vm.link_to[c2])
-            if via2 >= 0 and vm.lane_kind[via2] == INTERNAL:
-                nxt = via2
-                break
-            if to2 >= 0 and vm.lane_kind[to2] == INTERNAL:
-                nxt = to2
-                break
-        v = nxt
-    return out
 
 
 def route_path(vm: VectorMap, route_edges: Sequence[str], start_lane: str | None = None,

@@ -143,6 +143,35 @@ class VectorMap:
 
 
 
+def junction_of(lane_id: str) -> str:
+    """``':C_9_0'`` -> ``'C'`` (internal lane ids are ``:<junction>_<link>_<k>``)."""
+    if not lane_id.startswith(":"):
+        return ""
+    parts = lane_id[1:].rsplit("_", 2)
+    return parts[0] if len(parts) == 3 else ""
+
+
+def via_chain(vm: VectorMap, c: int) -> list[int]:
+    """The internal lanes of connection ``c`` up to its target lane, in order."""
+    out: list[int] = []
+    v = int(vm.link_via[c])
+    guard = 0
+    while v >= 0 and vm.lane_kind[v] == INTERNAL and guard < 16:
+        out.append(v)
+        guard += 1
+        nxt = -1
+        for c2 in vm.links_from.get(v, ()):
+            via2, to2 = int(vm.link_via[c2]), int(vm.link_to[c2])
+            if via2 >= 0 and vm.lane_kind[via2] == INTERNAL:
+                nxt = via2
+                break
+            if to2 >= 0 and vm.lane_kind[to2] == INTERNAL:
+                nxt = to2
+                break
+        v = nxt
+    return out
+
+
 def cache_dir() -> Path:
     """``$NMP_SUMO_CACHE`` or ``~/.cache/nmp_sumo``."""
     return Path(os.environ.get("NMP_SUMO_CACHE") or Path.home() / ".cache" / "nmp_sumo")
