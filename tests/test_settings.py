@@ -17,7 +17,7 @@ import torch
 from cli_checks import assert_one_line_error
 from nmp_sumo.closedloop.drive import check_config
 from nmp_sumo.closedloop.drive import main as drive_main
-from nmp_sumo.closedloop.drive_settings import (NOT_PASSED, READS, drive_sections, job_items,
+from nmp_sumo.closedloop.drive_settings import (READS, drive_sections, job_items,
                                                 job_sections, resolve)
 from nmp_sumo.closedloop.loop import LoopConfig
 from nmp_sumo.closedloop.suites import Job, run_job
@@ -250,23 +250,18 @@ def test_the_presets_clock_owns_the_planners_horizon():
 
 def test_every_drive_key_a_planner_reads_travels_with_its_job():
     """Each key of a section some planner reads, set on the command line, is the value the job's
-    worker rebuilds from the job's plain-text settings (and a section no planner reads yet is
-    refused, never ignored)."""
+    worker rebuilds from the job's plain-text settings; every section has a reader."""
     readers: dict[str, str] = {}
     for p, secs in READS.items():  # the first planner that reads it (sumo for sim: its own clock)
         for sec in secs:
             readers.setdefault(sec, p)
-    assert set(readers) | set(NOT_PASSED) == set(DRIVE_SECTIONS)
+    assert set(readers) == set(DRIVE_SECTIONS)
     for key in known_keys(DRIVE_SECTIONS):
         section = key.split(".")[0]
         want = _first_valid(DRIVE_SECTIONS, key)
         if key == "sim.step_length":
             want = 0.05  # a step the clock can run at (0.5 s plans, 0.1 s sweeps)
         item = f"{key}={to_text(want)}"
-        if section in NOT_PASSED:
-            with pytest.raises(UserError, match=rf"^--set {item}: not passed to the closed loop yet"):
-                resolve("pdm", [item])
-            continue
         sections = resolve(readers[section], [item])
         items = job_items(sections, [item])
         assert items == (item,) and isinstance(items, tuple), key
@@ -282,7 +277,7 @@ def test_every_drive_key_a_planner_reads_travels_with_its_job():
 
 def test_drive_refuses_settings_its_planner_does_not_read():
     with pytest.raises(UserError, match=r"^--set pdm.weight_ttc=3: --planner acc does not read the pdm "
-                                        r"section \(it reads: idm, sim, loop\)"):
+                                        r"section \(it reads: idm, tracker, sim, loop\)"):
         resolve("acc", ["pdm.weight_ttc=3"])
     with pytest.raises(UserError, match=r"^--set guard.margin_lon=1: --no-guard turns the guard off"):
         resolve("nmp", ["guard.margin_lon=1"], guard=False)
@@ -292,6 +287,12 @@ def test_drive_refuses_settings_its_planner_does_not_read():
                                         r"checkpoint's preset"):
         resolve("nmp", ["sim.step_length=0.05"])
     assert resolve("nmp", ["guard.margin_lon=1"])["guard"].margin_lon == 1.0
+    with pytest.raises(UserError, match=r"^--set: guard.emergency_decel 8 m/s\^2 must exceed the sampler's "
+                                        r"hardest braking, -sampler.min_accel = 9 m/s\^2"):
+        resolve("nmp", ["sampler.min_accel=-9"])
+    assert resolve("nmp", ["sampler.min_accel=-9"], guard=False)["sampler"].min_accel == -9.0
+    with pytest.raises(UserError, match=r"^--set sampler.p_straight=0.3: --planner pdm does not read the sampler"):
+        resolve("pdm", ["sampler.p_straight=0.3"])
 
 
 def test_make_planner_builds_the_planners_from_the_jobs_settings():
@@ -311,6 +312,14 @@ def test_make_planner_builds_the_planners_from_the_jobs_settings():
     det = load_checkpoint(shipped_checkpoint())[2].det_threshold
     assert nmp.guard == GuardConfig(score_threshold=det, margin_lon=1.0) and det != GuardConfig().score_threshold
     assert make_planner("nmp", None, vm).planner.guard == GuardConfig(score_threshold=det)
+    # the sampler section reaches the candidates of nmp (and its guard's emergency pass) and manual
+    s_items = ("sampler.max_accel=2.0", "sampler.min_accel=-4.0")
+    nmp = make_planner("nmp", None, vm, overrides=s_items).planner
+    assert (nmp.sampler.max_accel, nmp.sampler.min_accel) == (2.0, -4.0)
+    assert nmp.collision_guard.emergency_sampler.max_accel == -4.0
+    guarded = make_planner("nmp", None, vm, overrides=s_items + ("guard.margin_lon=1.0",)).planner
+    assert guarded.sampler.max_accel == 2.0 and guarded.guard.margin_lon == 1.0
+    assert make_planner("manual", None, vm, overrides=s_items).planner.sampler.max_accel == 2.0
 
 
 def test_drive_bad_set_items_are_one_line_errors_from_the_real_cli(tmp_path):
@@ -340,6 +349,10 @@ def test_drive_set_changes_the_episode_records_it_and_refuses_another_set_on_res
     assert line["set"] == ["pdm.speed_fractions=0.2", "sim.collision_margin=0.0"]
     slow, fast = line["metrics"]["progress"], default["metrics"]["progress"]
     assert fast > 10.0 and slow < 0.6 * fast, (slow, fast)
+    # the tracker section reaches the ego's tracker: capped at 2 m/s, the ego covers less ground
+    capped = run_job(Job("pdm", None, "traffic_light", 0, steps=steps, overrides=("tracker.max_speed=2.0",)))
+    assert capped["status"] == "ok" and capped["set"] == ["tracker.max_speed=2.0"]
+    assert capped["metrics"]["progress"] < min(0.6 * fast, default["metrics"]["progress"] - 5.0), capped["metrics"]
     rec = read_config(out)
     assert set(rec) == set(DRIVE_SECTIONS) and rec["pdm"]["speed_fractions"] == [0.2]
     assert {k: v for k, v in rec.items() if k != "pdm"} == resolved_config(

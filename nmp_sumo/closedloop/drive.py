@@ -51,6 +51,7 @@ from nmp_sumo.closedloop.suites import (SUITES, Job, append_partial, attach_refe
 from nmp_sumo.errors import ArgumentParser as _Parser, MAX_EPISODES, SEED_MAX, UserError, int_in
 from nmp_sumo.jsonio import dumps as json_dumps
 from nmp_sumo.settings import CONFIG_FILE, differing_keys, read_config, resolved_config, to_text, write_config
+from nmp_sumo.sim.scenarios import HARD
 
 # exit code when the run finished but some episode failed (its summary and tables are written)
 EXIT_EPISODES_FAILED = 3
@@ -65,7 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", help="trained checkpoint (learned planners)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--scenario", help="one shipped scenario")
-    src.add_argument("--suite", help=f"'all', 'real_city' (the bundled real-city scenarios), 'hard' (the staged hard cases) or "
+    src.add_argument("--suite", help=f"'all', 'real_city' (the bundled real-city scenarios), 'hard' (the staged hard cases: {', '.join(HARD)}) or "
                                      f"comma-separated names among {', '.join(SUITES)} and the scenarios")
     src.add_argument("--net", help="any SUMO .net.xml[.gz] (the suite is named after the file)")
     src.add_argument("--sumocfg", action="append",
@@ -225,9 +226,6 @@ def _main(a: argparse.Namespace) -> int:
     guard = False if a.no_guard else None
     check_guard(a.planner, guard)
     sections = resolve(a.planner, a.overrides, guard)
-    if a.overrides and a.video:
-        raise UserError("--video: the video's re-run of an episode takes no --set settings yet; "
-                        "drop --video or the --set items")
     mine_items = job_items(sections, a.overrides)
     ref_items = job_items(sections, a.overrides, only=READS["sumo"])  # what the SUMO driver reads
     if a.episodes < 1:

@@ -34,22 +34,15 @@ from nmp_sumo.sim.tracker import TrackerConfig
 # the sections each planner reads (the SUMO driver: only how SUMO is started)
 READS = {
     "sumo": ("sim",),
-    "acc": ("idm", "sim", "loop"),
-    "pdm": ("pdm", "idm", "sim", "loop"),
-    "nmp": ("guard", "sim", "loop"),
-    "manual": ("sim", "loop"),
-    "il": ("sim", "loop"),
-    "ego-motion": ("sim", "loop"),
+    "acc": ("idm", "tracker", "sim", "loop"),
+    "pdm": ("pdm", "idm", "tracker", "sim", "loop"),
+    "nmp": ("sampler", "guard", "tracker", "sim", "loop"),
+    "manual": ("sampler", "tracker", "sim", "loop"),
+    "il": ("tracker", "sim", "loop"),
+    "ego-motion": ("tracker", "sim", "loop"),
 }
 # the learned planners: their checkpoint's preset owns the clock (the sim step included)
 PRESET_CLOCK = ("nmp", "manual", "il", "ego-motion")
-# sections no planner reads yet, and why (a setting that changes nothing is refused)
-NOT_PASSED = {
-    "sampler": "the sampling planners (nmp, manual) draw the default sampler's candidates: "
-               "NMPPlanner and ManualCostPlanner take no SamplerConfig",
-    "tracker": "the episode starts its SUMO session with the default tracker: "
-               "sim.episode.run_episode takes no TrackerConfig",
-}
 
 
 def drive_sections() -> dict[str, Any]:
@@ -74,9 +67,6 @@ def resolve(planner: str, items: list[str], guard: bool | None = None) -> dict[s
     reads = READS.get(planner, ())
     for item in items:
         section = item_key(item).split(".")[0]
-        if section in NOT_PASSED:
-            raise UserError(f"--set {item}: not passed to the closed loop yet ({NOT_PASSED[section]}); "
-                            f"drop it")
         if section not in reads:
             raise UserError(f"--set {item}: --planner {planner} does not read the {section} section "
                             f"(it reads: {', '.join(reads)})")
@@ -91,6 +81,12 @@ def resolve(planner: str, items: list[str], guard: bool | None = None) -> dict[s
             except ValueError as e:
                 raise UserError(f"--set {item}: {' '.join(str(e).split())} (the default preset's clock)"
                                 ) from None
+    if planner == "nmp" and guard is not False:
+        g, s = sections["guard"], sections["sampler"]
+        if g.emergency_decel and not g.emergency_decel > -s.min_accel:
+            raise UserError(f"--set: guard.emergency_decel {g.emergency_decel:g} m/s^2 must exceed the "
+                            f"sampler's hardest braking, -sampler.min_accel = {-s.min_accel:g} m/s^2 "
+                            f"(or be 0: off)")
     return sections
 
 

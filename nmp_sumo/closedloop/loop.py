@@ -31,7 +31,7 @@ from nmp_sumo.sim.scenarios import EpisodeSpec
 from nmp_sumo.sensors.renderer import InputRenderer
 from nmp_sumo.sim.session import Session, SimConfig
 from nmp_sumo.sim.state import WorldState
-from nmp_sumo.sim.tracker import Trajectory
+from nmp_sumo.sim.tracker import TrackerConfig, Trajectory
 
 
 _CLOCK = get_preset(DEFAULT_PRESET).time  # the default preset's clock (nmp_sumo.config.TimeConfig)
@@ -193,15 +193,17 @@ def run_closed_loop(spec: EpisodeSpec, seed: int, planner: Planner | None, cfg: 
                     preset: Preset | None = None,
                     on_step: Callable[[WorldState], None] | None = None,
                     on_plan: Callable[[WorldState, PlannedTrajectory], None] | None = None,
-                    renderer: InputRenderer | None = None, sim_cfg: SimConfig | None = None) -> LoopResult:
+                    renderer: InputRenderer | None = None, sim_cfg: SimConfig | None = None,
+                    tracker_cfg: TrackerConfig | None = None) -> LoopResult:
     """Run one episode of ``spec`` with ``planner`` driving the ego (``None``: the SUMO driver
     drives it the whole episode).  ``preset``: render the model input with it for the planner
     (learned planners; ``sim_cfg``'s step must be its ``time.sim_dt``); ``renderer`` overrides
-    that.  ``sim_cfg``: how SUMO is started (None: :class:`SimConfig`'s defaults)."""
+    that.  ``sim_cfg``: how SUMO is started (None: :class:`SimConfig`'s defaults);
+    ``tracker_cfg``: how the planned ego follows its plan (None: :class:`TrackerConfig`'s)."""
     t0 = _time.perf_counter()
     if planner is None:
         res = run_episode(spec, seed, log_path, ego_mode="human", steps=steps, sim_cfg=sim_cfg,
-                          on_step=on_step)
+                          on_step=on_step, tracker_cfg=tracker_cfg)
         return LoopResult(res, [], _time.perf_counter() - t0)
     if preset is not None and sim_cfg is not None:
         sim_cfg.check_time(preset.time)
@@ -212,5 +214,5 @@ def run_closed_loop(spec: EpisodeSpec, seed: int, planner: Planner | None, cfg: 
         renderer = InputRenderer(preset, net, seed=seed)
     loop = ClosedLoop(planner, cfg, renderer, on_plan)
     res = run_episode(spec, seed, log_path, ego_mode="human", steps=steps, controller=loop,
-                      sim_cfg=sim_cfg, on_step=on_step)
+                      sim_cfg=sim_cfg, on_step=on_step, tracker_cfg=tracker_cfg)
     return LoopResult(res, loop.records, _time.perf_counter() - t0)

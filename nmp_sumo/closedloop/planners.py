@@ -82,8 +82,9 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
     """The planner ``name`` for an episode on the net of ``vm`` (``commitment``: the sampling
     planners' plan-commitment weight, None for their default; ``guard``: nmp's collision guard,
     None for its default; ``overrides``: ``drive --set`` items, :mod:`nmp_sumo.closedloop.drive_settings`:
-    the ``pdm`` / ``idm`` sections, the ``guard`` section over the checkpoint's calibrated
-    ``score_threshold``, and the ``sim`` step as the rule-based planners' roll-out step)."""
+    the ``pdm`` / ``idm`` sections, the ``sampler`` section for nmp's and manual's candidates,
+    the ``guard`` section over the checkpoint's calibrated ``score_threshold``, and the ``sim``
+    step as the rule-based planners' roll-out step)."""
     check_planner(name, checkpoint)
     check_commitment(name, commitment)
     check_guard(name, guard)
@@ -103,9 +104,11 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
         torch.set_num_threads(1)  # one simulation per process: planners parallelise over processes
         ckpt = Path(checkpoint) if checkpoint is not None else shipped_checkpoint()
         kw = {} if commitment is None else {"commitment": commitment}
+        if name in ("nmp", "manual"):
+            kw["sampler"] = sections["sampler"]
         guard_items = [it for it in overrides if it.startswith("guard.")]
         if name == "nmp" and guard_items and guard is not False:
-            planner = _guarded_nmp(ckpt, vm, guard_items, commitment)
+            planner = _guarded_nmp(ckpt, vm, guard_items, commitment, sections["sampler"])
         elif name == "nmp":
             from nmp_sumo.sensors.hdmap.queries import MapQueries
 
@@ -117,7 +120,7 @@ def make_planner(name: str, checkpoint: str | Path | None, vm: VectorMap,
     return LoadedPlanner(name, None)  # sumo
 
 
-def _guarded_nmp(ckpt: Path, vm: VectorMap, guard_items: list[str], commitment: float | None):
+def _guarded_nmp(ckpt: Path, vm: VectorMap, guard_items: list[str], commitment: float | None, sampler):
     """:func:`~nmp_sumo.planning.nmp.nmp_planner_from_checkpoint` with its guard's config set by
     ``guard_items`` (``guard.key=value``) over the checkpoint's calibrated ``score_threshold``."""
     from nmp_sumo.model.checkpoint import load_checkpoint
@@ -129,4 +132,4 @@ def _guarded_nmp(ckpt: Path, vm: VectorMap, guard_items: list[str], commitment: 
     model, preset, cfg, _ = load_checkpoint(ckpt)
     g = apply_overrides({"guard": GuardConfig(score_threshold=cfg.det_threshold)}, guard_items)["guard"]
     return NMPPlanner(model, preset, cfg, commitment=DEFAULT_COMMITMENT if commitment is None else commitment,
-                      guard=g, queries=MapQueries(vm))
+                      guard=g, queries=MapQueries(vm), sampler=sampler)

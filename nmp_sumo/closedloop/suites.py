@@ -162,7 +162,8 @@ def _run_job(job: Job) -> dict:
     sections = job_sections(job.overrides)
     rec = TraceRecorder()
     res = run_closed_loop(spec, job.seed, loaded.planner, sections["loop"], steps=job.steps,
-                          preset=loaded.preset, on_step=rec, sim_cfg=sections["sim"])
+                          preset=loaded.preset, on_step=rec, sim_cfg=sections["sim"],
+                          tracker_cfg=sections["tracker"])
     ep = res.episode
     out = {"planner": job.planner, "suite": job.suite, "seed": job.seed, "status": ep.status,
            "reason": ep.reason, "wall_s": round(res.wall_time, 3), "staged": ep.staged, "steps": job.steps,

@@ -456,10 +456,12 @@ def write_event_clips(video: BEVVideo, series: StripSeries, out_dir: str | os.Pa
 
 
 def record_run(spec, seed: int, planner, vm: VectorMap, preset=None, steps: int | None = None,
-               title: str = "") -> tuple[BEVVideo, StripSeries]:
+               title: str = "", sections: dict | None = None) -> tuple[BEVVideo, StripSeries]:
     """Run one closed-loop episode (:func:`~nmp_sumo.closedloop.loop.run_closed_loop` of
     ``spec``, ``seed``, ``planner`` on the net of ``vm``) in this process with the video's hooks:
-    the BEV frames and the strip's data, its events found from the episode's trace."""
+    the BEV frames and the strip's data, its events found from the episode's trace.
+    ``sections``: the run's ``loop`` / ``sim`` / ``tracker`` configs
+    (:func:`~nmp_sumo.closedloop.drive_settings.job_sections`; None: the defaults)."""
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.sensors.hdmap.queries import MapQueries
     from nmp_sumo.sim.episode import LEFT_NETWORK
@@ -473,8 +475,10 @@ def record_run(spec, seed: int, planner, vm: VectorMap, preset=None, steps: int 
         rec(st)
         video.on_step(st)
 
+    kw = {} if sections is None else {"cfg": sections["loop"], "sim_cfg": sections["sim"],
+                                      "tracker_cfg": sections["tracker"]}
     res = run_closed_loop(spec, seed, planner, steps=steps, preset=preset, on_step=on_step,
-                          on_plan=video.on_plan)
+                          on_plan=video.on_plan, **kw)
     ep = res.episode
     length = route_length(vm, ep.ego_route)
     trace = rec.trace(ep.ego_route, length, ep.ego_arrived)
@@ -484,15 +488,16 @@ def record_run(spec, seed: int, planner, vm: VectorMap, preset=None, steps: int 
 
 def _record(job) -> tuple[BEVVideo, StripSeries]:
     """:func:`record_run` of ``job`` (:class:`nmp_sumo.closedloop.suites.Job`)."""
+    from nmp_sumo.closedloop.drive_settings import job_sections
     from nmp_sumo.closedloop.planners import make_planner
     from nmp_sumo.closedloop.suites import job_spec
     from nmp_sumo.sensors.hdmap.vector import load_vector_map
 
     spec = job_spec(job)
     vm = load_vector_map(spec.inputs.net)
-    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment, job.guard)
+    loaded = make_planner(job.planner, job.checkpoint, vm, job.commitment, job.guard, job.overrides)
     return record_run(spec, job.seed, loaded.planner, vm, loaded.preset, job.steps,
-                      f"{job.planner}  {job.suite}  seed {job.seed}")
+                      f"{job.planner}  {job.suite}  seed {job.seed}", job_sections(job.overrides))
 
 
 def record_episode(job, path: str | os.PathLike) -> Path:

@@ -429,7 +429,8 @@ class CollisionGuard:
     any difference of two cost sums; ``queries`` (the net's MapQueries) turns on the red stop
     line rule and the lane alignment (None: off)."""
 
-    def __init__(self, cfg: GuardConfig, preset: Preset, cost_clip: float, queries=None) -> None:
+    def __init__(self, cfg: GuardConfig, preset: Preset, cost_clip: float, queries=None,
+                 sampler: SamplerConfig = SamplerConfig()) -> None:
         self.cfg, self.preset, self.queries = cfg, preset, queries
         # as the Manual-cost planner: only detections the guard keeps enter NMS
         self.detection = DetectionConfig(score_threshold=min(max(DetectionConfig.score_threshold,
@@ -438,7 +439,10 @@ class CollisionGuard:
         self.hit_cost = 2.0 * preset.time.num_plan_steps * float(cost_clip) + 1.0
         self.memory = ObstacleMemory(cfg, preset.time.plan_dt)
         self.mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
-        base = SamplerConfig()  # GuardConfig checks emergency_decel against its min_accel
+        base = sampler  # the planner's; the emergency pass brakes harder than its min_accel
+        if cfg.emergency_decel and not cfg.emergency_decel > -base.min_accel:
+            raise ValueError(f"emergency_decel: {cfg.emergency_decel} m/s^2 must exceed the sampler's hardest "
+                             f"braking, -min_accel = {-base.min_accel} m/s^2")
         self.emergency_sampler = None if not cfg.emergency_decel else dataclasses.replace(
             base, min_accel=-cfg.emergency_decel, max_accel=base.min_accel)
 

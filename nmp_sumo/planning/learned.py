@@ -25,6 +25,7 @@ from nmp_sumo.errors import UserError
 from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.geometry import ego_to_world, world_to_ego
 from nmp_sumo.model.network import for_inference
+from nmp_sumo.model.sampler import SamplerConfig
 from nmp_sumo.model.precision import autocast, resolve_precision
 from nmp_sumo.planning.base import Planner, PlannerInput, PlannedTrajectory
 from nmp_sumo.planning.commitment import PlanCommitment
@@ -119,9 +120,11 @@ class ManualCostPlanner(_Learned):
 
     def __init__(self, model, preset, cfg, num_samples: int = 10_000, seed: int = 0,
                  cost_cfg: ManualCostConfig = ManualCostConfig(),
-                 commitment: float = MANUAL_COMMITMENT, precision: str = "auto") -> None:
+                 commitment: float = MANUAL_COMMITMENT, precision: str = "auto",
+                 sampler: SamplerConfig = SamplerConfig()) -> None:
         super().__init__(model, preset, cfg, precision)
         self.num_samples, self.seed, self.cost_cfg = num_samples, seed, cost_cfg
+        self.sampler = sampler
         self._calls = 0
         self.commitment = PlanCommitment(commitment)
         self._fast = for_inference(model)  # BN folded, channels-last
@@ -151,7 +154,8 @@ class ManualCostPlanner(_Learned):
         self._calls += 1
         pl, cost = plan_manual(road, det.boxes, det.scores, inp.ego.speed, inp.ego.curvature,
                                self.preset.grid, self.preset.time, self.num_samples, seed,
-                               self.cost_cfg, extra_cost=self.commitment.for_input(inp, self.preset.time))
+                               self.cost_cfg, extra_cost=self.commitment.for_input(inp, self.preset.time),
+                               sampler=self.sampler)
         out = self._world(inp, pl.xy, cost)
         self.commitment.remember(inp.time, out.t, out.xy)
         return out
@@ -159,7 +163,8 @@ class ManualCostPlanner(_Learned):
 
 def planner_from_checkpoint(path: str | Path, manual: bool = False, num_samples: int = 10_000,
                             seed: int = 0, device: str | torch.device = "cpu",
-                            commitment: float = MANUAL_COMMITMENT) -> Planner:
+                            commitment: float = MANUAL_COMMITMENT,
+                            sampler: SamplerConfig = SamplerConfig()) -> Planner:
     """The baseline planner of a checkpoint: an ego-motion or IL run -> its planner; an NMP run
     with ``manual=True`` -> :class:`ManualCostPlanner` on its detections."""
     model, preset, cfg, _ = load_checkpoint(path)
@@ -172,6 +177,7 @@ def planner_from_checkpoint(path: str | Path, manual: bool = False, num_samples:
         if cfg.planning_only:
             raise UserError(f"checkpoint {path}: a planning-only NMP has no detections for Manual cost")
         return ManualCostPlanner(model, preset, cfg, num_samples, seed,
-                                 ManualCostConfig(score_threshold=cfg.det_threshold), commitment)
+                                 ManualCostConfig(score_threshold=cfg.det_threshold), commitment,
+                                 sampler=sampler)
     raise UserError(f"checkpoint {path}: an NMP checkpoint; pass manual=True for the Manual-cost "
                     "baseline (the NMP planner itself is not a baseline)")

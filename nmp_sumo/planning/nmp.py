@@ -27,7 +27,7 @@ from nmp_sumo.planning.base import PlannedTrajectory, PlannerInput
 from nmp_sumo.planning.commitment import PlanCommitment
 from nmp_sumo.planning.guard import CollisionGuard, GuardConfig
 from nmp_sumo.planning.learned import _Learned
-from nmp_sumo.model.sampler import plan as sample_and_plan
+from nmp_sumo.model.sampler import SamplerConfig, plan as sample_and_plan
 from nmp_sumo.model.config import TrainConfig
 from nmp_sumo.model.checkpoint import load_checkpoint
 
@@ -50,20 +50,21 @@ class NMPPlanner(_Learned):
     def __init__(self, model: torch.nn.Module, preset: Preset, cfg: TrainConfig, num_samples: int = 10_000,
                  seed: int = 0, commitment: float = DEFAULT_COMMITMENT,
                  guard: GuardConfig | None = GuardConfig() if DEFAULT_GUARD else None,
-                 queries=None, precision: str = "auto") -> None:
+                 queries=None, precision: str = "auto", sampler: SamplerConfig = SamplerConfig()) -> None:
         super().__init__(model, preset, cfg, precision)
         if cfg.model != "nmp":
             raise UserError(f"nmp planner: the checkpoint holds a {cfg.model!r} model, not NMP")
         if cfg.detection_only:
             raise UserError("nmp planner: a detection-only checkpoint has no trained cost volume")
         self.num_samples, self.seed = int(num_samples), int(seed)
+        self.sampler = sampler  # the candidates' distribution (speeds, accelerations, curvatures)
         self._calls = 0
         self.commitment = PlanCommitment(commitment)
         self._fast = for_inference(model)  # BN folded, channels-last: 1.6x faster on the CPU
         self.guard = guard
         self.queries = queries  # the net's MapQueries: the guard's red-stop-line rule (None: off)
         self.collision_guard = None if guard is None else CollisionGuard(
-            guard, preset, float(model.cfg.cost_clip), queries)
+            guard, preset, float(model.cfg.cost_clip), queries, sampler)
         self.last_obstacles = 0  # obstacles the guard kept clear of in the last plan (coasted ones too)
         self.last_emergency = False  # the last plan is an emergency brake (GuardConfig.emergency_decel)
         # decode the detections without the guard too, so that every plan reports them
@@ -111,7 +112,7 @@ class NMPPlanner(_Learned):
 
         v0 = max(0.0, inp.ego.speed)
         p = sample_and_plan(cost, v0, inp.ego.curvature, self.preset.grid, self.preset.time,
-                            self.num_samples, seed, extra_cost=extra)
+                            self.num_samples, seed, self.sampler, extra_cost=extra)
         self.last_emergency = False
         if step is not None:
             p, self.last_emergency = step.emergency(p, lambda n, sampler: sample_and_plan(
@@ -131,9 +132,10 @@ class NMPPlanner(_Learned):
 
 def nmp_planner_from_checkpoint(path: str | Path, num_samples: int = 10_000, seed: int = 0,
                                 commitment: float = DEFAULT_COMMITMENT,
-                                guard: bool = DEFAULT_GUARD, queries=None) -> NMPPlanner:
+                                guard: bool = DEFAULT_GUARD, queries=None,
+                                sampler: SamplerConfig = SamplerConfig()) -> NMPPlanner:
     """The NMP planner of a checkpoint; ``guard``: the guard on the checkpoint's detections, at
     its calibrated ``det_threshold``, and (given the net's ``queries``) on red stop lines."""
     model, preset, cfg, _ = load_checkpoint(path)
     g = GuardConfig(score_threshold=cfg.det_threshold) if guard else None
-    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment, g, queries)
+    return NMPPlanner(model, preset, cfg, num_samples, seed, commitment, g, queries, sampler=sampler)

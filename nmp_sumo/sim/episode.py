@@ -33,6 +33,7 @@ from nmp_sumo.sim.scenarios import EpisodeSpec, TimeLimits
 from nmp_sumo.sim.session import Session, SimConfig, SimulationError
 from nmp_sumo.sim.state import Collision, WorldState
 from nmp_sumo.sim.window import has_filled
+from nmp_sumo.sim.tracker import TrackerConfig
 
 Controller = Callable[[Session, WorldState], None]
 
@@ -232,16 +233,17 @@ def warm_up(session: Session, spec: EpisodeSpec) -> float:
 
 def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_mode: str = "human",
                 steps: int | None = None, controller: Controller | None = None,
-                sim_cfg: SimConfig | None = None, on_step: Callable[[WorldState], None] | None = None
-                ) -> EpisodeResult:
+                sim_cfg: SimConfig | None = None, on_step: Callable[[WorldState], None] | None = None,
+                tracker_cfg: TrackerConfig | None = None) -> EpisodeResult:
     """Run one episode; ``steps`` (default: the spec's time limit / dt) are counted from the
-    ego's insertion."""
+    ego's insertion; ``tracker_cfg``: how a planned ego follows its plan (default
+    :class:`TrackerConfig`)."""
     sim_cfg = sim_cfg or SimConfig()
     res = EpisodeResult(spec.name, int(seed), "ok")
     writer = LogWriter({**spec.describe(), "seed": int(seed), "ego_mode": ego_mode})
     session = None
     try:
-        session = Session(spec.inputs, seed, sim_cfg)
+        session = Session(spec.inputs, seed, sim_cfg, tracker_cfg or TrackerConfig())
         writer.set_tls_links(session.tls_links)
         dt = session.dt
         warmup = warm_up(session, spec)  # nobody reads this traffic yet

@@ -24,7 +24,7 @@ import torch
 from nmp_sumo.config import GridConfig, TimeConfig
 from nmp_sumo.geometry import box_corners, ego_to_pixel
 from nmp_sumo.sensors.hdmap import channels as ch
-from nmp_sumo.model.sampler import Plan, plan
+from nmp_sumo.model.sampler import Plan, SamplerConfig, plan
 
 
 @dataclass(frozen=True)
@@ -93,12 +93,12 @@ def plan_manual(road: np.ndarray, det_boxes: np.ndarray, det_scores: np.ndarray,
                 init_speed: float, init_curvature: float, grid: GridConfig, time: TimeConfig,
                 num_samples: int = 10_000, seed: int = 0,
                 cfg: ManualCostConfig = ManualCostConfig(),
-                extra_cost=None) -> tuple[Plan, np.ndarray]:
+                extra_cost=None, sampler: SamplerConfig = SamplerConfig()) -> tuple[Plan, np.ndarray]:
     """The Manual-cost plan and its cost volume ``(T, H, W)``: detections ``(D, T, 5)`` with
-    scores ``(D,)``; the candidates are the NMP sampler's for the same seed (``extra_cost``: as
-    :func:`nmp_sumo.model.sampler.plan`'s)."""
+    scores ``(D,)``; the candidates are the NMP sampler's (``sampler``) for the same seed
+    (``extra_cost``: as :func:`nmp_sumo.model.sampler.plan`'s)."""
     det_boxes = np.asarray(det_boxes, np.float64).reshape(-1, time.num_plan_steps, 5)
     keep = np.asarray(det_scores).reshape(-1) >= cfg.score_threshold
     cost = manual_cost_volume(road, det_boxes[keep], grid, cfg)
     return plan(torch.from_numpy(cost), init_speed, init_curvature, grid, time, num_samples,
-                seed, extra_cost=extra_cost), cost
+                seed, sampler, extra_cost=extra_cost), cost
