@@ -30,7 +30,7 @@ from typing import Any
 
 from nmp_sumo import jsonio
 from nmp_sumo.errors import UserError
-from nmp_sumo.fileio import atomic_write_bytes
+from nmp_sumo.fileio import atomic_write_text
 
 CONFIG_FILE = "config.json"
 _TRUE, _FALSE = ("true", "1", "yes"), ("false", "0", "no")
@@ -244,12 +244,12 @@ def resolved_config(sections: dict[str, Any]) -> dict:
 
 def write_config(out_dir: str | Path, sections: dict[str, Any]) -> Path:
     """Write :func:`resolved_config` as ``out_dir/config.json`` atomically
-    (:func:`nmp_sumo.fileio.atomic_write_bytes`); returns the path."""
+    (:func:`nmp_sumo.fileio.atomic_write_text`); returns the path."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / CONFIG_FILE
     text = jsonio.dumps(resolved_config(sections), indent=1) + "\n"
-    atomic_write_bytes(path, lambda tmp: Path(tmp).write_text(text))
+    atomic_write_text(path, text)
     return path
 
 

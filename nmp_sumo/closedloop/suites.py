@@ -49,7 +49,7 @@ from nmp_sumo.closedloop.stats import CI_METRICS, bootstrap_ci, stable_seed
 from nmp_sumo.errors import UserError
 from nmp_sumo.jsonio import dumps as json_dumps
 from nmp_sumo.parallel import init_ray, worker_process
-from nmp_sumo.fileio import atomic_write_bytes
+from nmp_sumo.fileio import atomic_write_text
 
 SUITES = ("traffic_light", "unprotected_left", "priority_yield", "car_following", "town")
 # names that stand for several scenarios in ``drive --suite``: the bundled real cities and the
@@ -506,11 +506,11 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
     summary = merge_summary(out_dir / "summary.json", aggregate(results))
     for (planner, suite), rs in by.items():
         text = "".join(_episode_line(r) for r in sorted(rs, key=lambda r: r["seed"]))
-        _write_text(out_dir / "episodes" / planner / f"{suite}.jsonl", text)
-    _write_text(out_dir / "summary.json", json_dumps(summary, indent=1, sort_keys=True) + "\n")
+        atomic_write_text(out_dir / "episodes" / planner / f"{suite}.jsonl", text)
+    atomic_write_text(out_dir / "summary.json", json_dumps(summary, indent=1, sort_keys=True) + "\n")
     md, table_csv = tables(summary)
-    _write_text(out_dir / "results.md", md)
-    _write_text(out_dir / "results.csv", table_csv)
+    atomic_write_text(out_dir / "results.md", md)
+    atomic_write_text(out_dir / "results.csv", table_csv)
     return summary
 
 
@@ -524,11 +524,6 @@ def load_episodes(out_dir: Path, planner: str, suite: str) -> dict[int, dict]:
     """{seed: episode line} of an earlier run in ``out_dir`` (empty when there is none)."""
     path = Path(out_dir) / "episodes" / planner / f"{suite}.jsonl"
     return {int(r["seed"]): r for r in _read_episode_lines(path)}
-
-
-def _write_text(path: Path, text: str) -> None:
-    data = text.encode()
-    atomic_write_bytes(path, lambda tmp: Path(tmp).write_bytes(data))
 
 
 def default_workers() -> int:
