@@ -6,15 +6,17 @@
 #
 # Resumable at both steps: `generate` skips finished episodes (the same seed gives the same
 # bytes), and a re-run of `train` continues from $RUN/last.pt. EPISODES is the dataset's size
-# (episodes are dealt round-robin over the nine sources; generation may be stopped at any
-# episode and the finished ones are a valid dataset). STEPS is the length of the cosine schedule.
+# (episodes are dealt round-robin over the nine sources, so 46 is five or six of each; 20,309
+# samples). STEPS is the length of the cosine schedule. The candidate
+# training/checkpoints/cpu_mix.pt is this recipe's last.pt, exported with the best-F1 det_threshold
+# of its validation split (its JSON beside it has the commands and the figures).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-.venv/bin}
 DATA=${DATA:-data/mix}
 RUN=${RUN:-runs/cpu_mix}
-EPISODES=${EPISODES:-180}
-STEPS=${STEPS:-5500}
+EPISODES=${EPISODES:-46}
+STEPS=${STEPS:-4800}
 
 if [ "${SKIP_GENERATE:-0}" != 1 ]; then
   "$BIN/nmp-sumo" generate --scenario town --scenario traffic_light --scenario unprotected_left \
