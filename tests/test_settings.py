@@ -369,3 +369,25 @@ def test_drive_set_changes_the_episode_records_it_and_refuses_another_set_on_res
     check_config(out, resolve("pdm", ["pdm.speed_fractions=0.20", "sim.collision_margin=0"]))  # the same
     assert differing_keys(rec, resolved_config(DRIVE_SECTIONS)) == [
         ("pdm.speed_fractions", [0.2], list(PDMConfig().speed_fractions))]
+
+
+def test_the_manual_cost_baseline_draws_from_the_given_sampler():
+    """With every candidate at constant speed (accelerations pinned to 0) and straight, the
+    Manual-cost plan on an empty road is the constant-speed line x = v t."""
+    import numpy as np
+
+    from nmp_sumo.config import get_preset
+    from nmp_sumo.model.baselines.manual_cost import plan_manual
+    from nmp_sumo.model.sampler import SamplerConfig
+
+    pr = get_preset("cpu")
+    road = np.ones((pr.grid.H, pr.grid.W), bool)
+    flat = SamplerConfig(min_accel=0.0, max_accel=0.0, p_straight=1.0, p_circle=0.0)
+    pl, _ = plan_manual(road, np.zeros((0, pr.time.num_plan_steps, 5)), np.zeros(0), 8.0, 0.0, pr.grid,
+                        pr.time, 200, 3, sampler=flat)
+    t = pr.time.plan_dt * np.arange(len(pl.xy))  # the plan starts at t = 0
+    np.testing.assert_allclose(pl.xy[:, 0], 8.0 * t, atol=1e-3)
+    np.testing.assert_allclose(pl.xy[:, 1], 0.0, atol=1e-3)
+    default, _ = plan_manual(road, np.zeros((0, pr.time.num_plan_steps, 5)), np.zeros(0), 8.0, 0.0, pr.grid,
+                             pr.time, 200, 3)
+    assert not np.allclose(default.xy[:, 0], 8.0 * t, atol=1e-3)  # the default sampler accelerates

@@ -317,7 +317,7 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
              sampler: SamplerConfig = SamplerConfig()) -> dict:
     """Run every method over the split (or its first ``max_samples``); returns the results and
     the figure data (``{"figures": [(index, tags)], ...}``).  ``detection`` decodes the NMP's
-    detections, ``sampler`` draws the NMP's candidate trajectories."""
+    detections, ``sampler`` draws the candidate trajectories of the NMP and the Manual-cost baseline."""
     device = device or torch.device("cuda" if torch.cuda.is_available() else "cpu")
     for m in methods:
         if m.model is not None:
@@ -375,7 +375,8 @@ def evaluate(ds: SampleDataset, methods: list[Method], cfg: EvalConfig,
                     d = dets_of[id(m.model)][j]
                     xy = plan_manual(roads[j], d.boxes, d.scores, s.init_speed, s.init_curvature, g, tc,
                                      cfg.plan_samples, plan_seed(cfg.seed, i),
-                                     ManualCostConfig(score_threshold=m.cfg.det_threshold))[0].xy
+                                     ManualCostConfig(score_threshold=m.cfg.det_threshold),
+                                     sampler=sampler)[0].xy
                 else:
                     xy, failed = acc_planner.plan(s, tc)
                     m.failures += int(failed)
@@ -562,9 +563,6 @@ def main(argv: list[str] | None = None) -> int:
         raise UserError(str(e)) from None
     sections = apply_overrides(eval_sections(cfg), args.overrides)
     cfg, detection, sampler = sections["eval"], sections["detection"], sections["sampler"]
-    if args.manual and sampler != SamplerConfig():
-        raise UserError("--set sampler.*: the Manual-cost baseline draws the default sampler's "
-                        "candidates; drop --manual or the sampler settings")
     if args.checkpoint:
         preset = load_checkpoint(args.checkpoint[0])[1]
     elif args.data.startswith("synthetic:"):
