@@ -277,44 +277,6 @@ def conflict_areas(paths: np.ndarray, other: np.ndarray, half_widths: float,
     res = np.stack([s[rr, first_a], s[rr, last_a], sb[first_b], sb[last_b]], axis=1)
     out[rows[hit]] = res[hit]
     return out
-    # a -> b: each path resampled as _resample does (its own count of points), padded
-    seg = np.linalg.norm(np.diff(pa, axis=1), axis=2)  # (N, K-1)
-    cum = np.concatenate([np.zeros((n, 1)), np.cumsum(seg, axis=1)], axis=1)  # (N, K)
-    total = cum[:, -1]
-    cnt = np.maximum(np.ceil(total / spacing).astype(np.int64), 1) + 1  # (N,)
-    j = np.arange(int(cnt.max()))
-    valid = j[None] < cnt[:, None]
-    s = np.where(valid, total[:, None] * (j[None] / np.maximum(cnt[:, None] - 1, 1)), 0.0)
-    s = np.minimum(s, total[:, None])
-    seg_i = np.clip((s[:, :, None] >= cum[:, None, 1:-1]).sum(-1), 0, k - 2)  # (N, M)
-    c0 = np.take_along_axis(cum, seg_i, axis=1)
-    sl = np.take_along_axis(seg, seg_i, axis=1)
-    f = np.where(sl > 0, (s - c0) / np.where(sl > 0, sl, 1.0), 0.0)
-    p0 = np.take_along_axis(pa, seg_i[..., None], axis=1)
-    p1 = np.take_along_axis(pa, seg_i[..., None] + 1, axis=1)
-    pts = p0 + f[..., None] * (p1 - p0)  # (N, M, 2)
-    # b -> a: other resampled once, against every path's segments
-    sb, qb = _resample(pb, spacing)
-    near_b = _dist_to_polyline(np.broadcast_to(qb, (n,) + qb.shape), pa) <= half_widths  # (N, Q)
-    # a -> b, only where it can be near: rows that b reaches, points inside other's box + reach
-    cand = valid & near_b.any(1)[:, None]
-    cand &= np.all((pts >= pb.min(axis=0) - half_widths) & (pts <= pb.max(axis=0) + half_widths), axis=-1)
-    near_a = np.zeros_like(cand)
-    if cand.any():
-        near_a[cand] = _dist_to_polyline(pts[cand][None], pb[None])[0] <= half_widths
-    hit = near_a.any(1) & near_b.any(1)
-    if not hit.any():
-        return out
-    first_a = np.argmax(near_a, axis=1)
-    last_a = near_a.shape[1] - 1 - np.argmax(near_a[:, ::-1], axis=1)
-    first_b = np.argmax(near_b, axis=1)
-    last_b = near_b.shape[1] - 1 - np.argmax(near_b[:, ::-1], axis=1)
-    rows = np.arange(n)
-    out[hit, 0] = s[rows, first_a][hit]
-    out[hit, 1] = s[rows, last_a][hit]
-    out[hit, 2] = sb[first_b][hit]
-    out[hit, 3] = sb[last_b][hit]
-    return out
 
 
 def _polyline_distance(pa: np.ndarray, pb: np.ndarray) -> np.ndarray:
