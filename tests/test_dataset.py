@@ -175,6 +175,43 @@ def test_other_format_version_is_a_clear_error(small, tmp_path):
         open_dataset(old)
 
 
+def test_a_union_of_datasets_reads_each_part_under_its_own_key(small, dense, tmp_path):
+    from nmp_sumo.dataset import DatasetUnion
+
+    p = get_preset("tiny")
+    a, b = open_dataset(small, "all", p), open_dataset(dense, "all", p)
+    u = open_dataset([small, dense], "all", p)
+    assert isinstance(u, DatasetUnion) and len(u) == len(a) + len(b)
+    first, last = u[len(a) - 1], u[len(a)]  # the last of the first part, the first of the second
+    assert first.key == (f"0:{a[len(a) - 1].key[0]}", *a[len(a) - 1].key[1:])
+    assert last.key == (f"1:{b[0].key[0]}", *b[0].key[1:])
+    assert last.inputs.tobytes() == b[0].inputs.tobytes() and last.inputs.tobytes() != a[0].inputs.tobytes()
+    np.testing.assert_array_equal(u.demos(), np.concatenate([a.demos(), b.demos()]))
+    assert u.world_state(last.key).time == b.world_state(b[0].key).time
+    assert u.net(last.key) == b.net(b[0].key)
+    # a part made with other map channels is refused, naming it
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "episodes").symlink_to(dense / "episodes")
+    m = read_manifest(dense)
+    m["map_channels"] += 1
+    (other / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(UserError, match=rf"{other}.*must match"):
+        open_dataset([small, other], "all", p)
+
+
+def test_train_on_two_datasets_records_both(small, dense, tmp_path):
+    out = tmp_path / "run"
+    proc = subprocess.run([EXE, "train", "--data", str(small), "--data", str(dense), "--preset", "tiny",
+                           "--steps", "1", "--out", str(out), "--set", "val_every=0",
+                           "--set", "num_workers=0", "--set", "tensorboard=false", "--set", "progress=false"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    cfg = json.loads((out / "config.json").read_text())
+    assert cfg["data"] == [str(small), str(dense)]
+    assert (out / "last.pt").exists()
+
+
 def test_preset_mismatch_is_a_clear_error(small):
     with pytest.raises(UserError, match="preset"):
         open_dataset(small, "all", get_preset("cpu"))

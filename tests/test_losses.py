@@ -134,6 +134,26 @@ def test_negatives_deterministic_and_mostly_random_initial_speed():
     assert 0.1 < own.float().mean().item() < 0.5  # ~0.2 obey the ego's speed (+ chance hits)
 
 
+def test_skipped_samples_draw_the_same_negatives_without_their_violations():
+    """A rotated sample (planning loss masked) skips the rule and collision checks; the other
+    samples' negatives keep their bytes."""
+    p = get_preset("tiny")
+    batch = collate([(i, s) for i, s in enumerate([SyntheticDataset(p, 2)[0], SyntheticDataset(p, 2)[1]])])
+    cfg = LossConfig(num_negatives=300)
+    calls = []
+    def rule(ctx, xy, heading):
+        calls.append(xy.shape)
+        return xy[..., 0] > 5.0
+    full = sample_negatives(batch, p.time, cfg, [1, 2], rule)
+    calls.clear()
+    part = sample_negatives(batch, p.time, cfg, [1, 2], rule, skip=[True, False])
+    assert calls == [(300, 7, 2)]  # the rule ran for the second sample only
+    assert part.xy.numpy().tobytes() == full.xy.numpy().tobytes()
+    assert part.heading.numpy().tobytes() == full.heading.numpy().tobytes()
+    assert not part.violation[0].any() and full.violation[0].any()
+    assert torch.equal(part.violation[1], full.violation[1])
+
+
 def test_focal_loss_by_hand_ignores_ignored_anchors_and_divides_by_the_positives():
     import math
 

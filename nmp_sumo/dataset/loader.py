@@ -206,7 +206,68 @@ class NMPDataset:
         return d
 
 
-def open_dataset(root: str | Path, split: str = "train", preset: Preset | None = None) -> NMPDataset:
-    """The ``split`` of the dataset at ``root``; ``preset`` (optional) must match its grid."""
-    ds = NMPDataset(root, split, preset)
-    return ds
+class DatasetUnion:
+    """The ``split`` of several dataset directories made with one grid, sweep timing and map
+    channels, as one dataset: the samples of ``parts[0]``, then of ``parts[1]``, ...
+
+    Datasets generated apart (another seed, other scenarios, another day) train together without
+    being regenerated into one directory.  A sample's key names its part, ``("1:000004", step,
+    ego)``, so :meth:`net` and :meth:`world_state` find the episode in the right directory."""
+
+    def __init__(self, parts: list[NMPDataset]) -> None:
+        if not parts:
+            raise ValueError("DatasetUnion needs at least one dataset")
+        first = parts[0]
+        for p in parts[1:]:
+            if p.grid != first.grid or p.time != first.time or p.map_channels != first.map_channels:
+                raise UserError(
+                    f"{p.root}: made with the {p.preset.name!r} preset ({p.grid.H}x{p.grid.W} at "
+                    f"{p.grid.voxel} m, {p.time.num_sweeps} sweeps, {p.map_channels} map channels); "
+                    f"{first.root} with the {first.preset.name!r} preset ({first.grid.H}x{first.grid.W} "
+                    f"at {first.grid.voxel} m, {first.time.num_sweeps} sweeps, {first.map_channels} map "
+                    f"channels): datasets that train together must match")
+        self.parts = list(parts)
+        self.preset, self.grid, self.time = first.preset, first.grid, first.time
+        self.map_channels = first.map_channels
+        self.split = first.split
+        self._offsets = np.concatenate([[0], np.cumsum([len(p) for p in self.parts])])
+
+    def __len__(self) -> int:
+        return int(self._offsets[-1])
+
+    def _part(self, i: int) -> tuple[int, int]:
+        if not 0 <= i < len(self):
+            raise IndexError(i)
+        k = int(np.searchsorted(self._offsets, i, side="right") - 1)
+        return k, int(i - self._offsets[k])
+
+    def _split_key(self, key: tuple) -> tuple[NMPDataset, tuple]:
+        k, episode = str(key[0]).split(":", 1)
+        return self.parts[int(k)], (episode, *key[1:])
+
+    def __getitem__(self, i: int) -> Sample:
+        k, j = self._part(int(i))
+        s = self.parts[k][j]
+        return replace(s, key=(f"{k}:{s.key[0]}", *s.key[1:]))
+
+    def net(self, key: tuple) -> Path:
+        part, key = self._split_key(key)
+        return part.net(key)
+
+    def world_state(self, key: tuple) -> WorldState:
+        part, key = self._split_key(key)
+        return part.world_state(key)
+
+    def demos(self) -> np.ndarray:
+        """Every sample's demonstration ``(N, T, 2)`` [m], in the union's order."""
+        return np.concatenate([p.demos() for p in self.parts])
+
+
+def open_dataset(root: str | Path | list, split: str = "train",
+                 preset: Preset | None = None) -> NMPDataset | DatasetUnion:
+    """The ``split`` of the dataset at ``root``, or of the datasets at every path of a list of
+    them (:class:`DatasetUnion`); ``preset`` (optional) must match each one's grid."""
+    if isinstance(root, (list, tuple)):
+        parts = [NMPDataset(r, split, preset) for r in root]
+        return parts[0] if len(parts) == 1 else DatasetUnion(parts)
+    return NMPDataset(root, split, preset)

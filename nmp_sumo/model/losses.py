@@ -229,8 +229,13 @@ def collision_violations(xy: np.ndarray, heading: np.ndarray, ego_size, boxes: n
 
 def sample_negatives(batch: Batch, time: TimeConfig, cfg: LossConfig, seeds: list[int],
                      violation_fn: ViolationFn | None = None,
-                     sampler_cfg: SamplerConfig = SamplerConfig()) -> Negatives:
-    """``cfg.num_negatives`` negatives per sample, sample ``b`` drawn from ``seeds[b]``."""
+                     sampler_cfg: SamplerConfig = SamplerConfig(),
+                     skip: list[bool] | None = None) -> Negatives:
+    """``cfg.num_negatives`` negatives per sample, sample ``b`` drawn from ``seeds[b]``.
+
+    ``skip[b]`` (optional): sample ``b`` carries no planning loss (a rotated sample), so its
+    negatives are drawn as usual but their violations (collisions, rules) are not computed: all
+    False.  The other samples' negatives are the same bytes either way."""
     xs, hs, vs = [], [], []
     boxes = batch.gt_boxes.cpu().numpy().astype(np.float64)
     valid = batch.gt_valid.cpu().numpy()
@@ -241,6 +246,11 @@ def sample_negatives(batch: Batch, time: TimeConfig, cfg: LossConfig, seeds: lis
         rand = rng.random(n) < cfg.p_random_init
         v0[rand] = rng.uniform(0.0, cfg.random_init_speed, int(rand.sum()))
         tr = sample_trajectories(n, v0, float(batch.init_curvature[b]), time, rng, sampler_cfg)
+        if skip is not None and skip[b]:
+            xs.append(tr.xy)
+            hs.append(tr.heading)
+            vs.append(np.zeros(tr.xy.shape[:2], dtype=bool))
+            continue
         viol = collision_violations(tr.xy, tr.heading, batch.ego_size[b].tolist(), boxes[b],
                                     valid[b], cfg.collision_margin)
         if violation_fn is not None:

@@ -88,7 +88,9 @@ class PrepareBatch:
         tg = [build_targets(self.anchors, boxes[b], valid[b], pts[b], self.cfg.loss.min_points)
               for b in range(len(batch))]
         seeds = [negative_seed(self.cfg.seed, step, int(i)) for i in batch.index]
-        neg = sample_negatives(batch, self.preset.time, self.cfg.loss, seeds, self.violation_fn)
+        # a rotated sample's planning loss is masked: its negatives' violations are not needed
+        neg = sample_negatives(batch, self.preset.time, self.cfg.loss, seeds, self.violation_fn,
+                               skip=[not k for k in keep])
         mask = None if all(keep) else torch.tensor(keep)
         return Prepared(step, batch, stack_targets(tg, torch.device("cpu")), neg, mask)
 

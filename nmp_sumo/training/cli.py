@@ -6,12 +6,14 @@
     torchrun --nproc_per_node 2 training/train.py --data synthetic:64 --preset tiny --out RUN
 
 ``--data DIR`` opens the dataset directory's ``train`` and ``val`` splits
-(:func:`nmp_sumo.dataset.open_dataset`) and uses its rule violations for the gamma term;
+(:func:`nmp_sumo.dataset.open_dataset`) and uses its rule violations for the gamma term; a
+repeated ``--data`` trains on several directories as one (:class:`nmp_sumo.dataset.DatasetUnion`:
+the same grid, sweeps and map channels, each directory's own train / val split);
 ``--data synthetic:N`` trains on N samples of :class:`nmp_sumo.dataset.sample.SyntheticDataset`
 (tests and benchmarks only).  ``--set`` takes any :class:`nmp_sumo.model.config.TrainConfig`
 field (``lr=3e-4``) or loss field (``loss.use_gamma=false``), optionally prefixed by its section
 ``train.`` (``train.lr=3e-4``, ``train.loss.use_gamma=false``).  The run folder's ``config.json``
-records the resolved ``train`` section and the preset (:func:`nmp_sumo.settings.write_config`),
+records the ``data`` directories, the resolved ``train`` section and the preset (:func:`nmp_sumo.settings.write_config`),
 written before the first step.
 """
 
@@ -46,21 +48,27 @@ def synthetic_count(spec: str, minimum: int) -> int:
     return n
 
 
-def load_dataset(spec: str, preset: Preset, seed: int) -> tuple[SampleDataset, SampleDataset]:
-    """``synthetic:N`` -> (train, val) synthetic datasets; a directory -> its ``train`` and
-    ``val`` splits (:func:`nmp_sumo.dataset.open_dataset`, which checks the preset's grid)."""
-    if spec.startswith("synthetic:"):
-        n = synthetic_count(spec, minimum=1)
+def load_dataset(specs: str | list[str], preset: Preset, seed: int) -> tuple[SampleDataset, SampleDataset]:
+    """``synthetic:N`` -> (train, val) synthetic datasets; one or more directories -> their
+    ``train`` and ``val`` splits (:func:`nmp_sumo.dataset.open_dataset`, which checks the preset's
+    grid; several directories train as one :class:`~nmp_sumo.dataset.DatasetUnion`)."""
+    specs = [specs] if isinstance(specs, str) else list(specs)
+    if any(s.startswith("synthetic:") for s in specs):
+        if len(specs) > 1:
+            raise UserError("--data: synthetic:N cannot be combined with other datasets")
+        n = synthetic_count(specs[0], minimum=1)
         return (SyntheticDataset(preset, n, seed=seed),
                 SyntheticDataset(preset, max(2, n // 8), seed=seed + 1))
-    if not Path(spec).is_dir():
-        raise UserError(f"--data: {spec!r} is neither a dataset directory nor synthetic:N")
-    return open_dataset(spec, "train", preset), open_dataset(spec, "val", preset)
+    for spec in specs:
+        if not Path(spec).is_dir():
+            raise UserError(f"--data: {spec!r} is neither a dataset directory nor synthetic:N")
+    return open_dataset(specs, "train", preset), open_dataset(specs, "val", preset)
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="nmp-sumo train", description=__doc__.splitlines()[0])
-    p.add_argument("--data", required=True, help="dataset directory, or synthetic:N")
+    p.add_argument("--data", required=True, action="append",
+                   help="dataset directory (repeat to train on several as one), or synthetic:N")
     p.add_argument("--preset", default="cpu")
     p.add_argument("--model", default="nmp", choices=MODELS,
                    help="nmp (default) or a learned baseline of paper section 4.1")
@@ -76,12 +84,12 @@ def main(argv: list[str] | None = None) -> int:
         raise UserError(str(e)) from None
     cfg = apply_overrides(cfg, args.overrides + ([f"steps={args.steps}"] if args.steps is not None else []))
     ds_train, ds_val = load_dataset(args.data, get_preset(cfg.preset), cfg.seed)
-    violation_fn = None if args.data.startswith("synthetic:") else rule_violations
+    violation_fn = None if args.data[0].startswith("synthetic:") else rule_violations
     rank0 = int(os.environ.get("RANK", "0")) == 0
     # recorded before the first step (a run that stops early says what it ran with); not over an
     # existing run that train() will refuse to overwrite (its last.pt without --resume)
     if rank0 and (args.resume or not (Path(args.out) / "last.pt").exists()):
-        write_config(args.out, {"train": cfg, "preset": get_preset(cfg.preset)})
+        write_config(args.out, {"data": args.data, "train": cfg, "preset": get_preset(cfg.preset)})
     res = train(cfg, ds_train, ds_val, args.out, resume=args.resume, violation_fn=violation_fn)
     if rank0:
         print(f"trained to step {res.step}; checkpoints in {res.out_dir}")
