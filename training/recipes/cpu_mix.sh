@@ -4,12 +4,13 @@
 #
 #   bash training/recipes/cpu_mix.sh          # from the repository root, after `make install`
 #
-# Resumable at both steps: `generate` skips finished episodes (the same seed gives the same
-# bytes), and a re-run of `train` continues from $RUN/last.pt. EPISODES is the dataset's size
-# (episodes are dealt round-robin over the nine sources, so 46 is five or six of each; 20,309
-# samples). STEPS is the length of the cosine schedule. The candidate
-# training/checkpoints/cpu_mix.pt is this recipe's last.pt, exported with the best-F1 det_threshold
-# of its validation split (its JSON beside it has the commands and the figures).
+# SKIP_GENERATE=1 or SKIP_TRAIN=1 runs one step alone. Resumable at both steps: `generate` skips
+# finished episodes (the same seed gives the same bytes), and a re-run of `train` continues from
+# $RUN/last.pt. EPISODES is the dataset's size (episodes are dealt round-robin over the nine
+# sources, so 46 is five or six of each; 20,309 samples). STEPS is the length of the cosine
+# schedule. The candidate training/checkpoints/cpu_mix.pt is this recipe's last.pt, exported with
+# the best-F1 det_threshold of its validation split (its JSON beside it has the commands and the
+# figures).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-.venv/bin}
@@ -26,6 +27,7 @@ if [ "${SKIP_GENERATE:-0}" != 1 ]; then
     --egos 6 --stride 4 --out "$DATA" --workers 2
 fi
 
+[ "${SKIP_TRAIN:-0}" = 1 ] && exit 0
 RESUME=()
 [ -f "$RUN/last.pt" ] && RESUME=(--resume)
 "$BIN/nmp-sumo" train --data "$DATA" --preset cpu --out "$RUN" --steps "$STEPS" "${RESUME[@]}" \
