@@ -7,7 +7,7 @@ import torch
 from nmp_sumo.config import get_preset
 from nmp_sumo.geometry import boxes_overlap, sat_boxes
 from nmp_sumo.planning.guard import GuardConfig, hit_counts
-from nmp_sumo.model.sampler import plan, score
+from nmp_sumo.model.sampler import SamplerConfig, plan, score
 
 T = np.arange(7) * 0.5  # the presets' plan times [s]
 EGO = (4.5, 1.8)
@@ -364,11 +364,18 @@ def test_nmp_brakes_harder_than_the_sampler_when_only_that_keeps_clear_of_a_retu
     # a wall no brake can clear: hitting less is not possible, so no emergency plan either
     d, emergency = first_step(GuardConfig(), 4.4)
     assert not emergency
-    for bad in (dict(emergency_decel=-1.0), dict(emergency_decel=5.0), dict(emergency_decel=3.0),
-                dict(emergency_samples=0), dict(lidar_steps=-1),
+    for bad in (dict(emergency_decel=-1.0), dict(emergency_samples=0), dict(lidar_steps=-1),
                 dict(lidar_steps=1.5), dict(lidar_min_height=-0.1)):
         with pytest.raises(ValueError, match=next(iter(bad))):
             GuardConfig(**bad)
+    # the emergency pass must brake harder than the planner's sampler, whatever that sampler is
+    from nmp_sumo.planning.guard import emergency_sampler
+
+    for decel in (5.0, 3.0):
+        with pytest.raises(ValueError, match=r"guard.emergency_decel .* -sampler.min_accel = 5 m/s\^2"):
+            emergency_sampler(decel, SamplerConfig())
+    assert emergency_sampler(4.0, SamplerConfig(min_accel=-3.0)).min_accel == -4.0
+    assert emergency_sampler(0.0, SamplerConfig()) is None
 
 
 def test_a_red_line_only_a_harder_stop_would_keep_is_no_emergency_brake(monkeypatch):

@@ -25,7 +25,7 @@ from nmp_sumo.config import DEFAULT_PRESET, TimeConfig, get_preset
 from nmp_sumo.errors import UserError
 from nmp_sumo.model.sampler import SamplerConfig
 from nmp_sumo.planning.acc import IDMConfig
-from nmp_sumo.planning.guard import GuardConfig
+from nmp_sumo.planning.guard import GuardConfig, emergency_sampler
 from nmp_sumo.planning.pdm import PDMConfig
 from nmp_sumo.settings import apply_overrides, canonical_items, item_key
 from nmp_sumo.sim.session import SimConfig
@@ -82,11 +82,10 @@ def resolve(planner: str, items: list[str], guard: bool | None = None) -> dict[s
                 raise UserError(f"--set {item}: {' '.join(str(e).split())} (the default preset's clock)"
                                 ) from None
     if planner == "nmp" and guard is not False:
-        g, s = sections["guard"], sections["sampler"]
-        if g.emergency_decel and not g.emergency_decel > -s.min_accel:
-            raise UserError(f"--set: guard.emergency_decel {g.emergency_decel:g} m/s^2 must exceed the "
-                            f"sampler's hardest braking, -sampler.min_accel = {-s.min_accel:g} m/s^2 "
-                            f"(or be 0: off)")
+        try:
+            emergency_sampler(sections["guard"].emergency_decel, sections["sampler"])
+        except ValueError as e:
+            raise UserError(f"--set: {e}") from None
     return sections
 
 

@@ -101,10 +101,8 @@ class GuardConfig:
             raise ValueError(f"coast_s, coast_match: must be >= 0, got {self.coast_s}, {self.coast_match}")
         if not (isinstance(self.lidar_steps, int) and self.lidar_steps >= 0):
             raise ValueError(f"lidar_steps: must be an integer >= 0 (waypoints), got {self.lidar_steps!r}")
-        sampled = -SamplerConfig().min_accel  # the hardest braking the sampler draws
-        if not (self.emergency_decel == 0 or self.emergency_decel > sampled):
-            raise ValueError(f"emergency_decel: must be 0 (off) or more than the sampler's {sampled:g} "
-                             f"[m/s^2], got {self.emergency_decel}")
+        if not self.emergency_decel >= 0:  # against the sampler: emergency_sampler()
+            raise ValueError(f"emergency_decel: must be 0 (off) or > 0 [m/s^2], got {self.emergency_decel}")
         if not (isinstance(self.emergency_samples, int) and self.emergency_samples >= 1):
             raise ValueError(f"emergency_samples: must be an integer >= 1, got {self.emergency_samples!r}")
         if not self.lidar_min_height >= 0:
@@ -418,6 +416,20 @@ def _red_kernel(xy, heading, half_length, ex, ey, eh, stops, direction):
 
 # --- the guard as a component of a sampling planner -------------------------------------------
 
+def emergency_sampler(emergency_decel: float, sampler: SamplerConfig) -> SamplerConfig | None:
+    """The sampler of the guard's emergency pass over the planner's ``sampler``: the same draws
+    braking from ``sampler.min_accel`` down to ``-emergency_decel`` [m/s^2]; None when it is off
+    (0).  The one check that the pass brakes harder than the planner's sampler does: a
+    ValueError naming both settings otherwise."""
+    if not emergency_decel:
+        return None
+    if not emergency_decel > -sampler.min_accel:
+        raise ValueError(f"guard.emergency_decel {emergency_decel:g} m/s^2 must exceed the sampler's "
+                         f"hardest braking, -sampler.min_accel = {-sampler.min_accel:g} m/s^2 "
+                         f"(or be 0: off)")
+    return dataclasses.replace(sampler, min_accel=-emergency_decel, max_accel=sampler.min_accel)
+
+
 class CollisionGuard:
     """The guard as a component that a sampling planner is composed with (:class:`NMPPlanner`
     takes one; any planner that scores sampled candidates can): per plan, :meth:`step` takes the
@@ -439,12 +451,7 @@ class CollisionGuard:
         self.hit_cost = 2.0 * preset.time.num_plan_steps * float(cost_clip) + 1.0
         self.memory = ObstacleMemory(cfg, preset.time.plan_dt)
         self.mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
-        base = sampler  # the planner's; the emergency pass brakes harder than its min_accel
-        if cfg.emergency_decel and not cfg.emergency_decel > -base.min_accel:
-            raise ValueError(f"emergency_decel: {cfg.emergency_decel} m/s^2 must exceed the sampler's hardest "
-                             f"braking, -min_accel = {-base.min_accel} m/s^2")
-        self.emergency_sampler = None if not cfg.emergency_decel else dataclasses.replace(
-            base, min_accel=-cfg.emergency_decel, max_accel=base.min_accel)
+        self.emergency_sampler = emergency_sampler(cfg.emergency_decel, sampler)
 
     def reset(self) -> None:
         self.memory.reset()
