@@ -72,6 +72,19 @@ def test_compare_gives_the_hand_computed_difference(tmp_path):
     assert direct.diff == pytest.approx(2.5) and direct.seeds == 4
     bad = subprocess.run([EXE, "compare", str(tmp_path), "a", "zzz"], capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and bad.stderr.strip().count("\n") == 0 and "zzz" in bad.stderr
+    # the same planner name, B's episodes from another folder: the same pairing
+    other = tmp_path.parent / f"{tmp_path.name}_other"
+    (other / "episodes" / "a").mkdir(parents=True)
+    (other / "episodes" / "a" / "traffic_light.jsonl").write_text(
+        (tmp_path / "episodes" / "b" / "traffic_light.jsonl").read_text())
+    proc = subprocess.run([EXE, "compare", str(tmp_path), "a", "a", "--against", str(other)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    r2 = json.loads(proc.stdout.strip().splitlines()[-1])["suites"]["traffic_light"]
+    assert r2["seeds"] == 4 and r2["diff"] == pytest.approx(2.5) and (r2["wins"], r2["losses"]) == (2, 1)
+    bad = subprocess.run([EXE, "compare", str(tmp_path), "a", "a", "--against", str(tmp_path / "nope")],
+                         capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and "nope" in bad.stderr and "no episodes/" in bad.stderr
 
 
 def test_summary_rows_carry_intervals_and_the_table_shows_them():
