@@ -8,7 +8,7 @@ import pytest
 
 from nmp_sumo.closedloop.drive import _suites, build_parser
 from nmp_sumo.closedloop.suites import Job, aggregate, job_spec, run_job
-from nmp_sumo.sim.episode import BLOCKED, route_time_limit, run_episode, wait_reason
+from nmp_sumo.sim.episode import BLOCKED, NOT_INSERTED, route_time_limit, run_episode, wait_reason
 from nmp_sumo.sim.scenarios import (SCENARIOS, TimeLimits, spec_for_net, spec_for_scenario,
                                     with_route_limits)
 from nmp_sumo.sim.session import Session
@@ -141,3 +141,21 @@ def test_dataset_episodes_keep_the_fixed_rule_and_their_log_metadata():
     assert spec.limits is None and spec.time_rule == "fixed"
     assert "time_rule" not in spec.describe()
     assert with_route_limits(spec).describe()["time_rule"] == "route"
+
+
+def test_an_ego_never_inserted_is_a_failed_episode_not_a_zero(straight_net, tmp_path):
+    """Cars parked at the start of every lane: SUMO finds no room for the ego. The episode says
+    so, and the closed loop scores no planner on it (a failed job, left out of the means)."""
+    from tests.conftest import FIXTURES
+
+    routes = FIXTURES / "straight" / "blocked_start.rou.xml"
+    spec = spec_for_net(straight_net, routes, seed=5, duration=3.0, warmup=2.0)
+    res = run_episode(spec, 5)
+    assert res.status == "ok" and res.end_reason == NOT_INSERTED and res.depart_step == -1
+    assert res.steps == 30 and res.route_completion == 0.0
+    job = Job(planner="sumo", checkpoint=None, suite="blocked_start", seed=5, net=str(straight_net),
+              routes=str(routes), steps=30)
+    r = run_job(job)
+    assert r["status"] == "failed" and "never inserted" in r["reason"] and "metrics" not in r
+    row = aggregate([r])["sumo"]["blocked_start"]
+    assert row["episodes"] == 1 and row["failed"] == 1 and row["route_completion"] is None

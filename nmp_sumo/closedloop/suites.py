@@ -152,7 +152,7 @@ def _run_job(job: Job) -> dict:
     from nmp_sumo.closedloop.loop import run_closed_loop
     from nmp_sumo.closedloop.metrics import TraceRecorder, episode_metrics, route_length, vehicles_around
     from nmp_sumo.closedloop.planners import make_planner
-    from nmp_sumo.sim.episode import BLOCKED, LEFT_NETWORK
+    from nmp_sumo.sim.episode import BLOCKED, LEFT_NETWORK, NOT_INSERTED
     from nmp_sumo.sensors.hdmap.queries import MapQueries
     from nmp_sumo.sensors.hdmap.vector import load_vector_map
 
@@ -176,6 +176,11 @@ def _run_job(job: Job) -> dict:
         out["set"] = list(job.overrides)
     if ep.status != "ok":
         out["status"] = "failed"
+        return out
+    if ep.end_reason == NOT_INSERTED:  # nothing driven: no score for the planner, nor a zero
+        out["status"] = "failed"
+        out["reason"] = (f"the ego was never inserted: SUMO found no room on its departure lane "
+                         f"({ep.ego_route[0] if ep.ego_route else '?'}) within the {ep.time_limit:.1f} s limit")
         return out
     around = vehicles_around(rec.states)
     out["vehicles_around"] = None if around is None else round(around, 4)

@@ -46,9 +46,13 @@ Controller = Callable[[Session, WorldState], None]
 LEFT_NETWORK = "left_network"
 # The ego stood without a reason to wait for TimeLimits.blocked_after (CARLA's "agent blocked").
 BLOCKED = "blocked"
+# SUMO never found room to insert the ego (its departure lanes stayed occupied) before the limit:
+# nothing was driven, so the closed loop scores no planner on it (a failed episode)
+NOT_INSERTED = "not_inserted"
 # why an episode ended (``EpisodeResult.end_reason``): the ego arrived at its route's end, was
-# blocked, left the network, the time limit (or the window's end) came, or SUMO failed
-END_REASONS = ("arrived", BLOCKED, LEFT_NETWORK, "time_limit", "error")
+# blocked, left the network, the time limit (or the window's end) came, it was never inserted, or
+# SUMO failed
+END_REASONS = ("arrived", BLOCKED, LEFT_NETWORK, "time_limit", NOT_INSERTED, "error")
 
 
 @dataclass
@@ -346,6 +350,8 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
             if controller is not None:
                 controller(session, st)
         res.route_completion = 1.0 if res.ego_arrived else min(1.0, driven / route_len)
+        if t_depart is None:
+            res.end_reason = NOT_INSERTED
     except SimulationError as e:
         res.status, res.reason, res.end_reason = "error", str(e), "error"
     finally:
