@@ -116,6 +116,23 @@ def test_red_runner_crosses_on_red_while_the_ego_has_green(red_runner):
     assert not res.ego_collisions  # the SUMO driver shows the case can be solved
 
 
+def test_the_session_tells_the_staged_blocker_from_traffic():
+    """The blocker stands at a SUMO stop of its own (what the blocked-ego rule asks), the ego and
+    the traffic do not."""
+    seen = []
+
+    def watch(session, st):  # observes only: the SUMO driver drives
+        others = [v for v in st.actors.ids if v not in (BLOCKER_ID, st.ego.id)]
+        seen.append((session.is_stopped(BLOCKER_ID), session.is_stopped(st.ego.id),
+                     any(session.is_stopped(v) for v in others)))
+
+    res = run_episode(spec_for_scenario("hard_blocker", 0), 0, steps=60, controller=watch)
+    assert res.status == "ok", res.reason
+    assert any(b for b, _, _ in seen) and not any(e for _, e, _ in seen)
+    assert not any(o for _, _, o in seen)
+    assert not seen[0][0]  # before it is staged, SUMO has no such vehicle: not stopped
+
+
 @pytest.fixture(scope="module")
 def blocker(tmp_path_factory):
     return _run("hard_blocker", 0, tmp_path_factory)

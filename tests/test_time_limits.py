@@ -98,6 +98,12 @@ def test_wait_reason_excuses_a_red_a_leader_and_cross_traffic_and_nothing_else()
     assert wait_reason(_state([(20.0, 10.0, -np.pi / 2, 0.0)]), None, lim) == ""  # it stands
     assert wait_reason(_state([(20.0, 3.2, 0.0, 12.0)]), None, lim) == ""  # same way, beside
     assert wait_reason(_state([(60.0, 10.0, -np.pi / 2, 12.0)]), None, lim) == ""  # 61 m away
+    # a car parked at a stop of its own (a blocker, a broken-down car) is an obstacle to pass,
+    # not a leader to queue behind; a queue's car beside it still is
+    parked = lambda vid: vid == "v1"  # noqa: E731
+    assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), None, lim, parked) == ""
+    assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0), (12.0, -0.2, 0.0, 0.0)]), None, lim, parked) == "leader"
+    assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), ("A1", 13, 30.0, "r"), lim, parked) == "signal"
 
 
 @pytest.mark.parametrize("suite", ["unprotected_left", "priority_yield"])

@@ -180,10 +180,12 @@ def route_time_limit(session: Session, route: tuple[str, ...] | list[str],
 
 
 def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
-                limits: TimeLimits) -> str:
+                limits: TimeLimits, stopped: Callable[[str], bool] | None = None) -> str:
     """Why a standing ego may be waiting: ``'signal'`` (its next signal within
     ``limits.signal_range`` is not green), ``'leader'`` (a vehicle's box centre lies within
-    ``limits.leader_gap`` ahead of the ego's and ``limits.path_half_width`` of its heading line),
+    ``limits.leader_gap`` ahead of the ego's and ``limits.path_half_width`` of its heading line,
+    unless ``stopped(id)`` says it stands at a stop of its own, a parked or broken-down car: an
+    obstacle to pass, not traffic to queue behind),
     ``'cross_traffic'`` (a vehicle within ``limits.cross_range`` moves at ``limits.cross_speed``
     or more across or against the ego's heading: ``limits.cross_angle`` or more off it), or ``''``
     (no reason: standing counts towards blocked)."""
@@ -199,7 +201,9 @@ def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
     dx, dy = np.asarray(a.x, float) - ego.x, np.asarray(a.y, float) - ego.y
     c, s = math.cos(ego.heading), math.sin(ego.heading)
     ahead, side = c * dx + s * dy, -s * dx + c * dy
-    if np.any(others & (ahead > 0) & (ahead < limits.leader_gap) & (np.abs(side) < limits.path_half_width)):
+    lead = np.flatnonzero(others & (ahead > 0) & (ahead < limits.leader_gap)
+                          & (np.abs(side) < limits.path_half_width))
+    if any(stopped is None or not stopped(str(a.ids[i])) for i in lead):
         return "leader"
     off = np.abs((np.asarray(a.heading, float) - ego.heading + np.pi) % (2 * np.pi) - np.pi)
     moving_across = (np.asarray(a.speed, float) >= limits.cross_speed) & (off >= limits.cross_angle)
@@ -340,7 +344,7 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
                 res.terminated = res.end_reason = LEFT_NETWORK
                 break
             if limits is not None:
-                if st.ego.speed >= limits.blocked_speed or wait_reason(st, sig, limits):
+                if st.ego.speed >= limits.blocked_speed or wait_reason(st, sig, limits, session.is_stopped):
                     standing = 0.0
                 else:
                     standing += dt

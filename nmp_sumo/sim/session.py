@@ -383,6 +383,10 @@ class Session:
         """Take a SUMO vehicle out of the simulation now (a staged stream replaces the demand)."""
         staging.remove(libsumo, vid)
 
+    def is_stopped(self, vid: str) -> bool:
+        """The vehicle stands at a stop of its own, not in traffic (:func:`staging.is_stopped`)."""
+        return staging.is_stopped(libsumo, vid)
+
     def stop_vehicle(self, vid: str, edge: str, pos: float, lane_index: int, duration: float,
                      parking: bool = False) -> None:
         """Stop a SUMO vehicle on ``edge``'s lane ``lane_index`` at ``pos`` [m] for ``duration``

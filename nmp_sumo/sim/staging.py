@@ -93,6 +93,15 @@ def stop(sumo: ModuleType, vid: str, edge: str, pos: float, lane_index: int, dur
         raise SimulationError(f"cannot stop {vid}: {one_line(e)}") from None
 
 
+def is_stopped(sumo: ModuleType, vid: str) -> bool:
+    """A SUMO vehicle stands at a stop of its own (a ``<stop>`` or ``setStop``: a parked or broken-
+    down car, a bus at its stop), not in traffic; False for a vehicle SUMO no longer has."""
+    try:
+        return bool(sumo.vehicle.getStopState(vid) & 1)
+    except Exception:
+        return False
+
+
 def lane_position(sumo: ModuleType, vid: str) -> float:
     """[m] a SUMO vehicle's front bumper along its current lane."""
     try:
