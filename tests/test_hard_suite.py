@@ -21,7 +21,7 @@ from nmp_sumo.config import DEFAULT_PRESET, get_preset
 from nmp_sumo.sensors.lidar.raycast import cast_sweep, cast_world_state
 from nmp_sumo.sensors.renderer import lidar_for_preset
 from nmp_sumo.sim.hard import (BLOCKER_ID, DENSE_LEFT, HIDDEN_ID, RUNNER_ID, STREAM_PREFIX, TRUCK_ID, HardEvent,
-                               hidden_lead, stream_schedule)
+                               hidden_lead, stream_schedule, truck_ids)
 from nmp_sumo.sim.nets import get_net
 from nmp_sumo.sim.scenarios import HARD, SCENARIOS, get_scenario, spec_for_scenario
 
@@ -214,16 +214,17 @@ LIDAR = lidar_for_preset(get_preset(DEFAULT_PRESET))  # the sensor the closed lo
 @pytest.fixture(scope="module")
 def hidden(tmp_path_factory):
     """hard_hidden, seed 0, with the priority car's LiDAR points at the ego each step it is in
-    the net: (time [s], its distance to the ego [m], points, points were the truck not there)."""
+    the net: (time [s], its distance to the ego [m], points, points were the trucks not there)."""
     seen: list[tuple[float, float, int, int]] = []
+    trucks = truck_ids(get_scenario("hard_hidden").hard)
 
     def on_step(st):
         ids = [str(v) for v in st.actors.ids]
-        if HIDDEN_ID not in ids or TRUCK_ID not in ids or st.step % 2:  # every 0.2 s
+        if HIDDEN_ID not in ids or not set(trucks) <= set(ids) or st.step % 2:  # every 0.2 s
             return
-        i, k = ids.index(HIDDEN_ID), ids.index(TRUCK_ID)
+        i = ids.index(HIDDEN_ID)
         sweep = cast_world_state(st, LIDAR, 0)
-        keep = np.arange(len(ids)) != k
+        keep = ~np.isin(np.array(ids, dtype=object), trucks)
         a, e = st.actors, st.ego_index
         bare = cast_sweep(a.boxes()[keep], np.asarray(a.height, float)[keep],
                           (float(a.x[e]), float(a.y[e]), float(a.heading[e])), LIDAR, 0,
@@ -253,10 +254,16 @@ def test_truck_parks_at_the_corner_and_hides_the_priority_car_until_late(hidden)
     assert float(np.ptp(parked.x)) < 0.01 and float(np.ptp(parked.y)) < 0.01
     assert parked.x.iloc[0] == pytest.approx(-4.85, abs=0.05) and parked.y.iloc[0] == pytest.approx(-19.6, abs=0.1)
     assert truck.length.iloc[0] == 10.0 and truck.height.iloc[0] > LIDAR.mount_height
+    # the row: each next truck parked 11 m (10 m + 1 m spacing) further from the junction
+    row = [_vehicles(df, v).iloc[-1] for v in truck_ids(get_scenario("hard_hidden").hard)]
+    assert len(row) == 3
+    for k, r in enumerate(row):
+        assert r.speed == 0.0 and r.lane == ""
+        assert r.x == pytest.approx(-4.85, abs=0.05) and r.y == pytest.approx(-19.6 - 11.0 * k, abs=0.1)
     assert len(car) > 0 and abs(len(seen) - len(car) / 2) <= 1, res.staged
     t, dist, pts, bare = (np.array(c) for c in zip(*seen))
-    # the truck hides it: steps where, within the sensor's range, it has no LiDAR point at the
-    # ego while it would have more than 20 were the truck not there
+    # the trucks hide it: steps where, within the sensor's range, it has no LiDAR point at the
+    # ego while it would have more than 20 were the trucks not there
     by_truck = (dist < LIDAR.max_range) & (pts == 0) & (bare > 20)
     assert by_truck.sum() >= 4, list(zip(t, dist.round(1), pts, bare))  # 0.8 s and more
     # until late: once hidden, the ego sees it again only in its last second before its stop line

@@ -72,13 +72,17 @@ class HardEvent:
     # blocker / cut_in / dilemma: the ego's next signal is green from its departure for this long
     # [s] (0: the signal programme is left alone); a red runner's signal runs its own sequence
     green_for: float = 40.0
-    # hidden: a truck parks beside ``truck_edge`` (off its lane, SUMO puts a parked vehicle one
-    # lane width to the right of the edge's outer lane) with its near end ``truck_gap`` [m] from
-    # the edge's start; on the minor road's leaving edge it stands at the corner beside the ego's
-    # approach and hides the major road's traffic from that side until the ego is near its line
+    # hidden: ``trucks`` trucks park in a row beside ``truck_edge`` (off its lane, SUMO puts a
+    # parked vehicle one lane width to the right of the edge's outer lane), the first with its near
+    # end ``truck_gap`` [m] from the edge's start, each next ``truck_spacing`` [m] behind the one
+    # before; on the minor road's leaving edge they stand at the corner beside the ego's approach
+    # and hide the major road's traffic from that side until the ego is near its line (a row, so
+    # that from far back the ego does not see past a single truck)
     truck_edge: str = ""
     truck_gap: float = 2.0  # [m]
     truck_vtype: str = "truck"  # the bundled nmp_truck: 10 m x 2.5 m, 3.5 m tall
+    trucks: int = 3
+    truck_spacing: float = 1.0  # [m] between one truck's far end and the next one's near end
     # the priority car: on ``hidden_route`` (its first edge's lane ``hidden_lane`` ends at the
     # ego's junction) at ``hidden_speed``, inserted when the ego is ``hidden_trigger`` [s] from the
     # end of its lane at its current speed (``hidden_creep`` at least), so that it reaches the end of its own lane ``lead``
@@ -126,6 +130,9 @@ class HardEvent:
             raise ValueError(f"green_for: must be >= 0 [s], got {self.green_for}")
         if self.kind == RED_RUNNER and (not self.runner_routes or any(len(r) < 2 for r in self.runner_routes)):
             raise ValueError("runner_routes: a red runner needs routes through the junction (2+ edges each)")
+        if not (isinstance(self.trucks, int) and self.trucks >= 1) or not self.truck_spacing >= 0:
+            raise ValueError(f"trucks, truck_spacing: must be an integer >= 1 and >= 0 [m], got "
+                             f"{self.trucks!r}, {self.truck_spacing}")
         for name in ("truck_gap", "hidden_speed", "hidden_trigger", "hidden_creep", "stream_speed",
                      "stream_ahead", "stream_for", "same_lane_gap"):
             if not getattr(self, name) > 0:
@@ -160,6 +167,11 @@ def _phase_start(phases: list[tuple[str, float]], link: int, want: str) -> int |
 def _rng(event: HardEvent, seed: int) -> np.random.Generator:
     """The event's own random stream for ``seed`` (one per kind, independent of SUMO's)."""
     return np.random.default_rng([int(seed), KINDS.index(event.kind)])
+
+
+def truck_ids(event: HardEvent) -> list[str]:
+    """The hidden case's parked trucks, the one at the corner first."""
+    return [TRUCK_ID] + [f"{TRUCK_ID}_{k}" for k in range(1, event.trucks)]
 
 
 def hidden_lead(event: HardEvent, seed: int) -> float:
@@ -427,14 +439,16 @@ class HardStager:
         ego = st.ego
         if self.phase == "armed":
             length = session.lane_length(f"{ev.truck_edge}_0")
-            front = min(ev.truck_gap + 10.0, length)  # the bundled truck is 10 m long
-            session.add_vehicle(TRUCK_ID, [ev.truck_edge], ev.truck_vtype, depart_lane="0",
-                                depart_pos=f"{front:.2f}", depart_speed="0")
-            session.stop_vehicle(TRUCK_ID, ev.truck_edge, front, 0, 1e6, parking=True)
+            for k, vid in enumerate(truck_ids(ev)):  # the bundled truck is 10 m long
+                front = min(ev.truck_gap + 10.0 + k * (10.0 + ev.truck_spacing), length)
+                session.add_vehicle(vid, [ev.truck_edge], ev.truck_vtype, depart_lane="0",
+                                    depart_pos=f"{front:.2f}", depart_speed="0")
+                session.stop_vehicle(vid, ev.truck_edge, front, 0, 1e6, parking=True)
             self._lead = hidden_lead(ev, session.seed)
             self.phase = "parked"
-            return [f"hidden: {TRUCK_ID} parks beside {ev.truck_edge}, its near end {ev.truck_gap:g} m "
-                    f"from the junction; the priority car's lead is {self._lead:.2f} s"]
+            return [f"hidden: {ev.trucks} truck(s) park in a row beside {ev.truck_edge}, the first "
+                    f"one's near end {ev.truck_gap:g} m from the junction; the priority car's lead "
+                    f"is {self._lead:.2f} s"]
         if self.phase != "parked" or not ego.lane or ego.lane.startswith(":"):
             return []
         dist = session.lane_length(ego.lane) - session.lane_position(ego.id)

@@ -176,7 +176,7 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
     Scenario("hard_dilemma", "the ego's green turns yellow 2.75 s before its stop line at its speed "
              "(the dilemma zone): stop or clear the line before red", "arterial", ("corridor",),
              duration=60.0, route_edges=_HARD_ROUTE, depart_time=_HARD_DEPART, hard=HardEvent(DILEMMA)),
-    Scenario("hard_hidden", "a truck parked at the corner of the unsignalised junction hides the "
+    Scenario("hard_hidden", "a row of trucks parked at the corner of the unsignalised junction hides the "
              "priority road's traffic from the left until the ego is a few metres from its line; a "
              "priority car comes as the ego arrives (seeded timing): yield to it before turning left",
              "priority_junction", ("minor_to_major",), duration=60.0,
