@@ -162,3 +162,21 @@ def test_validation_samples_span_the_whole_split():
     assert flat[0] == 0 and flat[-1] == 99 and flat == sorted(set(flat))
     assert list(_val_batches(list(range(5)), TrainConfig(batch_size=8, val_batches=3))) == [[0, 1, 2, 3, 4]]
     assert list(_val_batches([], TrainConfig())) == []
+
+
+def test_optimizer_step_returns_the_norm_before_clipping_and_steps():
+    """The one step the loop and the benchmarks share: clear, backpropagate, clip, step."""
+    import torch
+
+    from nmp_sumo.training.train import optimizer_step
+
+    w = torch.nn.Linear(2, 1, bias=False)
+    with torch.no_grad():
+        w.weight.copy_(torch.tensor([[1.0, 2.0]]))
+    opt = torch.optim.SGD(w.parameters(), lr=0.1)
+    w.weight.grad = torch.full_like(w.weight, 100.0)  # a stale gradient: cleared first
+    loss = w(torch.tensor([[3.0, 4.0]])).sum()  # gradient (3, 4): norm 5
+    gnorm = optimizer_step(w, opt, loss, grad_clip=1.0)
+    assert float(gnorm) == pytest.approx(5.0)
+    # clipped to norm 1: (0.6, 0.8), one SGD step of 0.1
+    assert w.weight.detach()[0].tolist() == pytest.approx([1.0 - 0.06, 2.0 - 0.08])

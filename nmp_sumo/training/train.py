@@ -122,7 +122,7 @@ def network_input(inputs: torch.Tensor, preset: Preset, map_channels: int) -> to
     return x.to(dtype=torch.float32, memory_format=torch.channels_last)
 
 
-def _step_losses(model, prep: Prepared, preset: Preset, cfg: TrainConfig, device,
+def step_losses(model, prep: Prepared, preset: Preset, cfg: TrainConfig, device,
                  map_channels: int) -> Losses:
     batch = prep.batch.to(device)
     x = network_input(batch.inputs, preset, map_channels)
@@ -135,6 +135,17 @@ def _step_losses(model, prep: Prepared, preset: Preset, cfg: TrainConfig, device
     targets = None if cfg.planning_only else tuple(t.to(device) for t in prep.targets)
     neg = None if cfg.detection_only else prep.negatives
     return total_loss(out, batch, targets, neg, preset.grid, cfg.loss, prep.plan_mask)
+
+
+def optimizer_step(model: torch.nn.Module, opt: torch.optim.Optimizer, total: torch.Tensor,
+                   grad_clip: float) -> torch.Tensor:
+    """One optimizer step on loss ``total``: clear the gradients, backpropagate, clip their norm
+    to ``grad_clip``, step.  Returns the norm before clipping (the optimizer's errors propagate)."""
+    opt.zero_grad(set_to_none=True)
+    total.backward()
+    gnorm = torch.nn.utils.clip_grad_norm_(model.parameters(), grad_clip)
+    opt.step()
+    return gnorm
 
 
 def _baseline_losses(model, kind: str, x: torch.Tensor, batch: Batch) -> Losses:
@@ -324,7 +335,7 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
     train_mode(model, cfg)
     try:
         for prep in loader:
-            ls = _step_losses(ddp, prep, preset, cfg, device, m)
+            ls = step_losses(ddp, prep, preset, cfg, device, m)
             finite = torch.tensor([float(torch.isfinite(ls.total))], device=device)
             if world > 1:
                 dist.all_reduce(finite, op=dist.ReduceOp.MIN)
@@ -334,12 +345,9 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
                 raise NonFiniteLoss(f"non-finite loss at step {step} (batch of samples "
                                     f"{prep.batch.index.tolist()} on rank {rank}); the last good "
                                     f"state is in {last}")
-            opt.zero_grad(set_to_none=True)
-            ls.total.backward()
-            gnorm = torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
             kept = f"the last good state is in {last}" if last.exists() else "no checkpoint was written"
             try:
-                opt.step()
+                gnorm = optimizer_step(model, opt, ls.total, cfg.grad_clip)
             except RuntimeError as e:  # AdamW's step size itself overflows float32 (a huge lr)
                 if "overflow" not in str(e):
                     raise

@@ -26,7 +26,7 @@ from nmp_sumo.dataset.sample import SyntheticDataset
 from nmp_sumo.sensors.renderer import MAP_CHANNELS
 from nmp_sumo.model.sampler import plan, sample_trajectories, score
 from nmp_sumo.training.batches import PrepareBatch
-from nmp_sumo.training.train import _step_losses
+from nmp_sumo.training.train import optimizer_step, step_losses
 from nmp_sumo.model.config import TrainConfig, apply_overrides
 
 
@@ -75,10 +75,8 @@ def train_samples_per_s(batch: int = 4, steps: int = 3) -> float:
 
     def one(step: int) -> None:
         prep = prep_fn([(step, i, ds[i]) for i in range(step * batch % 16, step * batch % 16 + batch)])
-        ls = _step_losses(model, prep, p, cfg, torch.device("cpu"), MAP_CHANNELS)
-        opt.zero_grad()
-        ls.total.backward()
-        opt.step()
+        ls = step_losses(model, prep, p, cfg, torch.device("cpu"), MAP_CHANNELS)
+        optimizer_step(model, opt, ls.total, cfg.grad_clip)
 
     one(0)
     t0 = time.perf_counter()

@@ -38,7 +38,7 @@ from nmp_sumo.model.checkpoint import build_model, in_channels
 from nmp_sumo.model.config import TrainConfig
 from nmp_sumo.model.precision import cpu_has_bf16, resolve_precision
 from nmp_sumo.training.batches import IndexedSteps, PrepareBatch, StepBatches
-from nmp_sumo.training.train import _step_losses
+from nmp_sumo.training.train import optimizer_step, step_losses
 
 
 def _loader(ds, cfg: TrainConfig, preset, start: int, steps: int, workers: int):
@@ -72,11 +72,8 @@ class _Run:
         the first step excluded)."""
         t0, n = None, 0
         for k, prep in enumerate(_loader(self.ds, self.cfg, self.preset, self.step, steps + 1, self.workers)):
-            ls = _step_losses(self.model, prep, self.preset, self.cfg, torch.device("cpu"), self.ds.map_channels)
-            self.opt.zero_grad(set_to_none=True)
-            ls.total.backward()
-            torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
-            self.opt.step()
+            ls = step_losses(self.model, prep, self.preset, self.cfg, torch.device("cpu"), self.ds.map_channels)
+            optimizer_step(self.model, self.opt, ls.total, self.cfg.grad_clip)
             if not torch.isfinite(ls.total):
                 raise RuntimeError(f"bench train: non-finite loss at {self.cfg.precision}")
             if k == 0:
