@@ -133,6 +133,18 @@ def test_the_session_tells_the_staged_blocker_from_traffic():
     assert not seen[0][0]  # before it is staged, SUMO has no such vehicle: not stopped
 
 
+def test_a_queued_ego_ends_the_held_cross_green(tmp_path_factory):
+    """Seed 4: the ego joins a queue behind cars held by the cross street's green before it is
+    runner_yellow_at from its line. Standing runner_max_queue (10 s) ends the green anyway, so the
+    queue moves, the runner comes and the ego passes (the held green used to last the episode)."""
+    res, df, _ = _run("hard_red_runner", 4, tmp_path_factory, steps=700)
+    assert any("queued 10 s" in s for s in res.staged), res.staged
+    assert len(_vehicles(df, RUNNER_ID)) > 0, res.staged
+    ego = _ego(df)
+    assert (ego.lane == "J1J2_0").any() or (ego.lane == "J1J2_1").any()  # it got through
+    assert not res.ego_collisions and res.red_light_violations == 0
+
+
 @pytest.fixture(scope="module")
 def blocker(tmp_path_factory):
     return _run("hard_blocker", 0, tmp_path_factory)

@@ -54,6 +54,9 @@ class HardEvent:
     # [s] the cross street's green turns yellow when the ego is this long from its line (the
     # programme then runs on: yellow, all red, the ego's green)
     runner_yellow_at: float = 9.0
+    # [s] ... or once the ego has stood this long before reaching that point (it queues behind
+    # cars held by the red: the held green would otherwise never end)
+    runner_max_queue: float = 10.0
     # blocker: a car standing in the ego's lane this far ahead of the ego's front [m]
     blocker_ahead: float = 110.0
     # cut_in: the neighbour in the next lane whose rear is ``gap`` [m] ahead of the ego's front
@@ -117,8 +120,8 @@ class HardEvent:
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
             raise ValueError(f"kind: must be one of {KINDS}, got {self.kind!r}")
-        for name in ("runner_speed", "runner_approach", "blocker_ahead", "gap", "gap_tolerance",
-                     "speed_tolerance", "cut_in_brake_time", "ttl", "min_speed"):
+        for name in ("runner_speed", "runner_approach", "runner_max_queue", "blocker_ahead", "gap",
+                     "gap_tolerance", "speed_tolerance", "cut_in_brake_time", "ttl", "min_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: must be > 0, got {getattr(self, name)}")
         if self.runner_yellow_at <= self.runner_approach + self.runner_lead:
@@ -225,6 +228,7 @@ class HardStager:
         self._stream_pos = 0.0  # [m] the stream's insertion position on its first edge
         self._removed = 0  # the demand's cars taken off the stream's approach
         self._lead = 0.0  # [s] the hidden car's lead drawn for the seed
+        self._stood_since: float | None = None  # [s] sim time the ego began to stand (red runner)
 
     def update(self, session, st: WorldState) -> list[str]:
         if st.ego is None or (self.phase == "done" and not self._pending):
@@ -313,13 +317,19 @@ class HardStager:
             return [f"red_runner: {tls} phase {k}: green for the cross street (link {self._runner_link})"]
         ttl = self._ego_ttl(session, st)
         if self.phase == "cross_green":
-            if ttl is None or ttl[1] > ev.runner_yellow_at:
+            standing = st.ego.speed < 0.5
+            self._stood_since = (self._stood_since if self._stood_since is not None else st.time) \
+                if standing else None
+            queued = ttl is not None and standing and st.time - self._stood_since >= ev.runner_max_queue
+            if ttl is None or (ttl[1] > ev.runner_yellow_at and not queued):
                 return []
             k = _phase_start(session.signal_phases(tls), self._runner_link, "yY")
             session.set_signal_phase(tls, k)
             self.phase = "yellow"
+            why = f"queued {ev.runner_max_queue:g} s" if queued and ttl[1] > ev.runner_yellow_at else \
+                f"({ttl[1]:.2f} s)"
             return [f"red_runner: {tls} phase {k}: cross street yellow, ego {ttl[0]:.1f} m "
-                    f"({ttl[1]:.2f} s) from its line"]
+                    f"{why} from its line"]
         if self.phase == "yellow":
             if ttl is None or ttl[1] > ev.runner_approach + ev.runner_lead:
                 return []
