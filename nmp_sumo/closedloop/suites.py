@@ -179,8 +179,9 @@ def _run_job(job: Job) -> dict:
         return out
     if ep.end_reason == NOT_INSERTED:  # nothing driven: no score for the planner, nor a zero
         out["status"] = "failed"
+        first = ep.ego_route[0] if ep.ego_route else "?"
         out["reason"] = (f"the ego was never inserted: SUMO found no room on its departure lane "
-                         f"({ep.ego_route[0] if ep.ego_route else '?'}) within the {ep.time_limit:.1f} s limit")
+                         f"({first}) within the {ep.time_limit:.1f} s limit")
         return out
     around = vehicles_around(rec.states)
     out["vehicles_around"] = None if around is None else round(around, 4)

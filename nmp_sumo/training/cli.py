@@ -13,8 +13,8 @@ the same grid, sweeps and map channels, each directory's own train / val split);
 (tests and benchmarks only).  ``--set`` takes any :class:`nmp_sumo.model.config.TrainConfig`
 field (``lr=3e-4``) or loss field (``loss.use_gamma=false``), optionally prefixed by its section
 ``train.`` (``train.lr=3e-4``, ``train.loss.use_gamma=false``).  The run folder's ``config.json``
-records the ``data`` directories, the resolved ``train`` section and the preset (:func:`nmp_sumo.settings.write_config`),
-written before the first step.
+records the ``data`` directories, the resolved ``train`` section and the preset
+(:func:`nmp_sumo.settings.write_config`), written before the first step.
 """
 
 
