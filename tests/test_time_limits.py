@@ -104,6 +104,12 @@ def test_wait_reason_excuses_a_red_a_leader_and_cross_traffic_and_nothing_else()
     assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), None, lim, parked) == ""
     assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0), (12.0, -0.2, 0.0, 0.0)]), None, lim, parked) == "leader"
     assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), ("A1", 13, 30.0, "r"), lim, parked) == "signal"
+    # oncoming traffic excuses standing near the junction (a gap for a left turn), not on an open
+    # road 80 m before it (behind a parked car, with the other direction passing)
+    oncoming = _state([(20.0, 3.2, np.pi, 12.0)])
+    assert wait_reason(oncoming, None, lim, parked, to_junction=10.0) == "cross_traffic"
+    assert wait_reason(oncoming, None, lim, parked, to_junction=80.0) == ""
+    assert wait_reason(oncoming, None, lim) == "cross_traffic"  # no lane end known: as before
 
 
 @pytest.mark.parametrize("suite", ["unprotected_left", "priority_yield"])

@@ -180,15 +180,18 @@ def route_time_limit(session: Session, route: tuple[str, ...] | list[str],
 
 
 def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
-                limits: TimeLimits, stopped: Callable[[str], bool] | None = None) -> str:
+                limits: TimeLimits, stopped: Callable[[str], bool] | None = None,
+                to_junction: float | None = None) -> str:
     """Why a standing ego may be waiting: ``'signal'`` (its next signal within
     ``limits.signal_range`` is not green), ``'leader'`` (a vehicle's box centre lies within
     ``limits.leader_gap`` ahead of the ego's and ``limits.path_half_width`` of its heading line,
     unless ``stopped(id)`` says it stands at a stop of its own, a parked or broken-down car: an
     obstacle to pass, not traffic to queue behind),
     ``'cross_traffic'`` (a vehicle within ``limits.cross_range`` moves at ``limits.cross_speed``
-    or more across or against the ego's heading: ``limits.cross_angle`` or more off it), or ``''``
-    (no reason: standing counts towards blocked)."""
+    or more across or against the ego's heading: ``limits.cross_angle`` or more off it; only while
+    the ego is within ``limits.cross_range`` of the end of its lane, ``to_junction`` [m], when
+    that is given: oncoming traffic on an open two-way road is no gap to wait for), or ``''`` (no
+    reason: standing counts towards blocked)."""
     ego = st.ego
     if ego is None:
         return ""
@@ -207,9 +210,20 @@ def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
         return "leader"
     off = np.abs((np.asarray(a.heading, float) - ego.heading + np.pi) % (2 * np.pi) - np.pi)
     moving_across = (np.asarray(a.speed, float) >= limits.cross_speed) & (off >= limits.cross_angle)
-    if np.any(others & moving_across & (np.hypot(dx, dy) < limits.cross_range)):
+    near_junction = to_junction is None or to_junction <= limits.cross_range
+    if near_junction and np.any(others & moving_across & (np.hypot(dx, dy) < limits.cross_range)):
         return "cross_traffic"
     return ""
+
+
+def _to_lane_end(session: Session, st: WorldState) -> float | None:
+    """[m] from the ego's front to the end of its lane (0 inside a junction; None: unknown)."""
+    lane = st.ego.lane
+    if not lane:
+        return None
+    if lane.startswith(":"):
+        return 0.0
+    return session.lane_length(lane) - session.lane_position(st.ego.id)
 
 
 def warm_up(session: Session, spec: EpisodeSpec) -> float:
@@ -344,7 +358,8 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
                 res.terminated = res.end_reason = LEFT_NETWORK
                 break
             if limits is not None:
-                if st.ego.speed >= limits.blocked_speed or wait_reason(st, sig, limits, session.is_stopped):
+                if st.ego.speed >= limits.blocked_speed or wait_reason(
+                        st, sig, limits, session.is_stopped, _to_lane_end(session, st)):
                     standing = 0.0
                 else:
                     standing += dt
