@@ -116,14 +116,23 @@ def test_collision_violation_with_future_boxes():
     assert not collision_violations(xy, heading, (4.5, 1.8), boxes, valid).any()
 
 
-def test_negatives_deterministic_and_mostly_random_initial_speed():
+def _two_samples_and_a_rule():
+    """A batch of two synthetic samples, and a rule (a red stop line 5 m ahead) that records the
+    shape of every call."""
     p = get_preset("tiny")
     batch = collate([(i, s) for i, s in enumerate([SyntheticDataset(p, 2)[0], SyntheticDataset(p, 2)[1]])])
-    cfg = LossConfig(num_negatives=500)
     calls = []
+
     def rule(ctx, xy, heading):
         calls.append(xy.shape)
-        return xy[..., 0] > 5.0  # e.g. a red stop line 5 m ahead
+        return xy[..., 0] > 5.0
+
+    return p, batch, rule, calls
+
+
+def test_negatives_deterministic_and_mostly_random_initial_speed():
+    p, batch, rule, calls = _two_samples_and_a_rule()
+    cfg = LossConfig(num_negatives=500)
     a = sample_negatives(batch, p.time, cfg, [1, 2], rule)
     b = sample_negatives(batch, p.time, cfg, [1, 2], rule)
     assert a.xy.numpy().tobytes() == b.xy.numpy().tobytes()
@@ -137,13 +146,8 @@ def test_negatives_deterministic_and_mostly_random_initial_speed():
 def test_skipped_samples_draw_the_same_negatives_without_their_violations():
     """A rotated sample (planning loss masked) skips the rule and collision checks; the other
     samples' negatives keep their bytes."""
-    p = get_preset("tiny")
-    batch = collate([(i, s) for i, s in enumerate([SyntheticDataset(p, 2)[0], SyntheticDataset(p, 2)[1]])])
+    p, batch, rule, calls = _two_samples_and_a_rule()
     cfg = LossConfig(num_negatives=300)
-    calls = []
-    def rule(ctx, xy, heading):
-        calls.append(xy.shape)
-        return xy[..., 0] > 5.0
     full = sample_negatives(batch, p.time, cfg, [1, 2], rule)
     calls.clear()
     part = sample_negatives(batch, p.time, cfg, [1, 2], rule, skip=[True, False])

@@ -61,6 +61,15 @@ def vector_map_for(net: str) -> VectorMap:
     return vm
 
 
+def _locate(offsets: np.ndarray, i: int) -> tuple[int, int]:
+    """Index ``i`` over blocks starting at ``offsets`` (``(n + 1,)``, the last one the total)
+    -> (block, index within it); an empty block is never chosen."""
+    if not 0 <= i < int(offsets[-1]):
+        raise IndexError(i)
+    k = int(np.searchsorted(offsets, i, side="right") - 1)
+    return k, int(i - offsets[k])
+
+
 class NMPDataset:
     """The samples of one split (``train``, ``val``, ``test`` or ``all``) of a dataset directory."""
 
@@ -102,10 +111,8 @@ class NMPDataset:
 
     def locate(self, i: int) -> tuple[str, int]:
         """Dataset index -> (episode, sample index within its shard)."""
-        if not 0 <= i < len(self):
-            raise IndexError(i)
-        e = int(np.searchsorted(self._offsets, i, side="right") - 1)
-        return self.episodes[e], int(i - self._offsets[e])
+        e, j = _locate(self._offsets, i)
+        return self.episodes[e], j
 
     def shard(self, episode: str) -> Shard:
         sh = self._open.get(episode)
@@ -235,18 +242,12 @@ class DatasetUnion:
     def __len__(self) -> int:
         return int(self._offsets[-1])
 
-    def _part(self, i: int) -> tuple[int, int]:
-        if not 0 <= i < len(self):
-            raise IndexError(i)
-        k = int(np.searchsorted(self._offsets, i, side="right") - 1)
-        return k, int(i - self._offsets[k])
-
     def _split_key(self, key: tuple) -> tuple[NMPDataset, tuple]:
         k, episode = str(key[0]).split(":", 1)
         return self.parts[int(k)], (episode, *key[1:])
 
     def __getitem__(self, i: int) -> Sample:
-        k, j = self._part(int(i))
+        k, j = _locate(self._offsets, int(i))
         s = self.parts[k][j]
         return replace(s, key=(f"{k}:{s.key[0]}", *s.key[1:]))
 

@@ -223,7 +223,7 @@ def _to_lane_end(session: Session, st: WorldState) -> float | None:
         return None
     if lane.startswith(":"):
         return 0.0
-    return session.lane_length(lane) - session.lane_position(st.ego.id)
+    return session.to_lane_end(st.ego.id, lane)
 
 
 def warm_up(session: Session, spec: EpisodeSpec) -> float:

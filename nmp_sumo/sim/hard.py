@@ -317,17 +317,20 @@ class HardStager:
             return [f"red_runner: {tls} phase {k}: green for the cross street (link {self._runner_link})"]
         ttl = self._ego_ttl(session, st)
         if self.phase == "cross_green":
-            standing = st.ego.speed < 0.5
-            self._stood_since = (self._stood_since if self._stood_since is not None else st.time) \
-                if standing else None
-            queued = ttl is not None and standing and st.time - self._stood_since >= ev.runner_max_queue
-            if ttl is None or (ttl[1] > ev.runner_yellow_at and not queued):
+            if st.ego.speed >= 0.5:
+                self._stood_since = None
+            elif self._stood_since is None:
+                self._stood_since = st.time
+            if ttl is None:
+                return []
+            near = ttl[1] <= ev.runner_yellow_at
+            queued = self._stood_since is not None and st.time - self._stood_since >= ev.runner_max_queue
+            if not (near or queued):
                 return []
             k = _phase_start(session.signal_phases(tls), self._runner_link, "yY")
             session.set_signal_phase(tls, k)
             self.phase = "yellow"
-            why = f"queued {ev.runner_max_queue:g} s" if queued and ttl[1] > ev.runner_yellow_at else \
-                f"({ttl[1]:.2f} s)"
+            why = f"({ttl[1]:.2f} s)" if near else f"queued {ev.runner_max_queue:g} s"
             return [f"red_runner: {tls} phase {k}: cross street yellow, ego {ttl[0]:.1f} m "
                     f"{why} from its line"]
         if self.phase == "yellow":
@@ -461,7 +464,7 @@ class HardStager:
                     f"is {self._lead:.2f} s"]
         if self.phase != "parked" or not ego.lane or ego.lane.startswith(":"):
             return []
-        dist = session.lane_length(ego.lane) - session.lane_position(ego.id)
+        dist = session.to_lane_end(ego.id, ego.lane)
         # an ego that stands in a queue is timed as if it crept on at ``hidden_creep`` [m/s]
         ttl = dist / max(ego.speed, ev.hidden_creep)
         if ttl > ev.hidden_trigger:

@@ -78,9 +78,9 @@ class TimeLimits:
     vehicle stands within ``leader_gap`` ahead of it in its path (one parked at a SUMO stop of its
     own, a blocker or a broken-down car, does not count: it is to be passed), or, within
     ``cross_range`` of the end of its lane, a vehicle moving across or against its heading is
-    within ``cross_range`` (it yields for a gap).  So a correct
-    wait at a red light, in a queue or for a gap never counts as blocked; an ego that stands on an
-    empty road, in front of nobody, or behind a parked car, does.
+    within ``cross_range`` (it yields for a gap).  So a correct wait at a red light, in a queue or
+    for a gap never counts as blocked; an ego that stands on an empty road, in front of nobody, or
+    behind a parked car, does.
     """
 
     min_avg_speed: float = 2.5  # [m/s]

@@ -315,6 +315,10 @@ class Session:
         """[m] ``vid``'s front bumper along its current lane."""
         return staging.lane_position(libsumo, vid)
 
+    def to_lane_end(self, vid: str, lane: str) -> float:
+        """[m] from a vehicle's front bumper to the end of ``lane``, the lane it is on."""
+        return self.lane_length(lane) - self.lane_position(vid)
+
     # --- the ego (nmp_sumo.sim.ego) -------------------------------------------------------------
 
     def add_ego(self, route_edges: list[str] | tuple[str, ...], mode: str = "human",
