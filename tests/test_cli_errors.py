@@ -135,6 +135,13 @@ def test_train_rejects_a_bad_setting_in_one_line(tmp_path, setting, needle):
     assert not (tmp_path / "run" / "last.pt").exists()
 
 
+def test_train_refuses_synthetic_data_beside_a_dataset_in_one_line(tmp_path):
+    proc = run_cli("train", "--data", "synthetic:4", "--data", str(tmp_path), "--preset", "tiny",
+                   "--out", str(tmp_path / "run"), "--steps", "1")
+    assert_user_error(proc, "--data", "synthetic:N cannot be combined")
+    assert not (tmp_path / "run" / "last.pt").exists()
+
+
 def run_script(script: str, *args: str) -> subprocess.CompletedProcess:
     root = Path(__file__).resolve().parents[1]
     return subprocess.run([sys.executable, str(root / script), *args], capture_output=True, text=True,
