@@ -188,7 +188,7 @@ def test_drive_cli_errors_are_one_line(tmp_path, capsys):
 
 def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(tmp_path):
     out = tmp_path / "run"
-    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "2", "--seed", "3",
+    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "2", "--seed", "12",
                        "--out", str(out), "--workers", "2", "--steps", "40", "--json"]) == 0
     summary = json.loads((out / "summary.json").read_text())
     row = summary["acc"]["priority_yield"]
@@ -199,19 +199,19 @@ def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(
     assert summary["sumo"]["priority_yield"]["progress_vs_sumo"] == pytest.approx(1.0)
     assert "| acc |" in (out / "results.md").read_text() and (out / "results.csv").is_file()
     # each episode says which window it ran in and how much traffic was around the ego; in its
-    # first 4 s, seed 3 meets no one within the grid, and the table says so
+    # first 4 s, seed 12 meets no one within the grid, and the table says so
     eps = {r["seed"]: r for r in map(json.loads, (out / "episodes" / "acc" / "priority_yield.jsonl")
                                      .read_text().splitlines())}
     for r in eps.values():
         assert r["window"]["begin"] == 0.0 and r["window"]["warmup"] == pytest.approx(120.0)
-    assert eps[3]["vehicles_around"] == 0.0 and eps[4]["vehicles_around"] > 1.0
-    assert row["vehicles_around"] == pytest.approx(eps[4]["vehicles_around"] / 2, abs=1e-4)
-    assert row["alone_seeds"] == [3]
+    assert eps[12]["vehicles_around"] == 0.0 and eps[13]["vehicles_around"] > 1.0
+    assert row["vehicles_around"] == pytest.approx(eps[13]["vehicles_around"] / 2, abs=1e-4)
+    assert row["alone_seeds"] == [12]
     md = (out / "results.md").read_text()
     assert "- **warning**: acc: 1 of 2 episodes had no other vehicle within the BEV grid" in md
-    assert "(seed 3)" in md
-    # a shorter run into the same folder reuses the SUMO reference of seed 3 and keeps seed 4's
-    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "1", "--seed", "3",
+    assert "(seed 12)" in md
+    # a shorter run into the same folder reuses the SUMO reference of seed 12 and keeps seed 13's
+    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "1", "--seed", "12",
                        "--out", str(out), "--workers", "1", "--steps", "40"]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["acc"]["priority_yield"]["episodes"] == 1
@@ -221,17 +221,17 @@ def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(
     # reuses those (same seed, steps, checkpoint, commitment) and runs only the rest
     ep_file = out / "episodes" / "acc" / "priority_yield.jsonl"
     lines = [json.loads(x) for x in ep_file.read_text().splitlines()]
-    assert [r["seed"] for r in lines] == [3] and not partial_path(out, "acc", "priority_yield").exists()
+    assert [r["seed"] for r in lines] == [12] and not partial_path(out, "acc", "priority_yield").exists()
     done = dict(lines[0], wall_s=12345.0)  # a marker: only a reused line has it
-    other_steps = dict(lines[0], seed=4, steps=30)  # another command's episode: not reused
+    other_steps = dict(lines[0], seed=13, steps=30)  # another command's episode: not reused
     partial_path(out, "acc", "priority_yield").write_text(
-        json.dumps(done) + "\n" + json.dumps(other_steps) + "\n" + '{"seed": 5, "trunc')
+        json.dumps(done) + "\n" + json.dumps(other_steps) + "\n" + '{"seed": 14, "trunc')
     ep_file.unlink()
-    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "2", "--seed", "3",
+    assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "2", "--seed", "12",
                        "--out", str(out), "--workers", "2", "--steps", "40"]) == 0
     lines = {r["seed"]: r for r in map(json.loads, ep_file.read_text().splitlines())}
-    assert sorted(lines) == [3, 4] and lines[3]["wall_s"] == 12345.0 and lines[4]["wall_s"] != 12345.0
-    assert lines[4]["steps"] == 40 and not partial_path(out, "acc", "priority_yield").exists()
+    assert sorted(lines) == [12, 13] and lines[12]["wall_s"] == 12345.0 and lines[13]["wall_s"] != 12345.0
+    assert lines[13]["steps"] == 40 and not partial_path(out, "acc", "priority_yield").exists()
     # one bad job among good ones: it fails alone, with its reason
     res = run_local([Job("acc", None, "priority_yield", 3, steps=20), Job("acc", None, "no_such_scenario", 3)], 2)
     assert res[0]["status"] == "ok"
