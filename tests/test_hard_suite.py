@@ -251,7 +251,7 @@ def hidden(tmp_path_factory):
     return res, pd.read_parquet(log), seen
 
 
-HIDDEN_STEPS = 260  # the priority car has crossed the junction by then
+HIDDEN_STEPS = 340  # the priority car (inserted 22.6 s after the ego on seed 0) has crossed the junction by then
 
 
 def test_truck_parks_at_the_corner_and_hides_the_priority_car_until_late(hidden):
@@ -291,6 +291,13 @@ def test_truck_parks_at_the_corner_and_hides_the_priority_car_until_late(hidden)
     assert not res.ego_collisions
     entered = ego.index[ego.lane.str.startswith(":C_")]
     assert len(entered) == 0 or entered[0] > cross
+    # the ego is the first at its line: on seed 0 the demand had a car ahead of it on SC_0, which
+    # the staging took out; from the car's insertion on nobody stands ahead of the ego on its lane
+    assert "1 of the demand's cars ahead of the ego on SC_0 taken out" in res.staged[0], res.staged
+    veh = df[(df.kind == "vehicle") & ~df.is_ego & (df.lane == "SC_0")].set_index("step")
+    first = int(car.index[0])
+    later = veh[veh.index >= first][["y"]].join(ego[["y"]].rename(columns={"y": "y_ego"}))
+    assert bool((later.y < later.y_ego).all())  # only followers: SC runs north (+y)
 
 
 def test_hidden_lead_is_seeded():

@@ -457,10 +457,17 @@ class HardStager:
                 session.add_vehicle(vid, [ev.truck_edge], ev.truck_vtype, depart_lane="0",
                                     depart_pos=f"{front:.2f}", depart_speed="0")
                 session.stop_vehicle(vid, ev.truck_edge, front, 0, 1e6, parking=True)
+            # the ego is the first at its line: the demand's cars ahead of it on its lane are
+            # taken out (they are far ahead; a minor-road car waiting there for a gap would
+            # otherwise meet the priority car instead of the ego, and hold the ego for its wait)
+            ahead = self._ahead_on_lane(session, st)
+            for vid in ahead:
+                session.remove_vehicle(vid)
             self._lead = hidden_lead(ev, session.seed)
             self.phase = "parked"
             return [f"hidden: {ev.trucks} truck(s) park in a row beside {ev.truck_edge}, the first "
-                    f"one's near end {ev.truck_gap:g} m from the junction; the priority car's lead "
+                    f"one's near end {ev.truck_gap:g} m from the junction; {len(ahead)} of the demand's "
+                    f"cars ahead of the ego on {ego.lane} taken out; the priority car's lead "
                     f"is {self._lead:.2f} s"]
         if self.phase != "parked" or not ego.lane or ego.lane.startswith(":"):
             return []
@@ -480,6 +487,16 @@ class HardStager:
         return [f"hidden: {HIDDEN_ID} inserted {length - pos:.1f} m before its line at "
                 f"{ev.hidden_speed:g} m/s on {first}, ego {dist:.1f} m ({ttl:.2f} s) from its own, "
                 f"lead {lead:.2f} s"]
+
+    @staticmethod
+    def _ahead_on_lane(session, st: WorldState) -> list[str]:
+        """The vehicles on the ego's lane ahead of its front bumper (none when it is in a junction)."""
+        ego = st.ego
+        if not ego.lane or ego.lane.startswith(":"):
+            return []
+        mine = session.lane_position(ego.id)
+        return [str(vid) for vid, lane in zip(st.actors.ids, st.actors.lane)
+                if str(lane) == ego.lane and str(vid) != ego.id and session.lane_position(str(vid)) > mine]
 
     def _dense_left(self, session, st: WorldState) -> list[str]:
         """The oncoming stream of :func:`stream_schedule`: each car is inserted ``stream_ahead``

@@ -179,7 +179,8 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
              duration=60.0, route_edges=_HARD_ROUTE, depart_time=_HARD_DEPART, hard=HardEvent(DILEMMA)),
     Scenario("hard_hidden", "a row of trucks parked at the corner of the unsignalised junction hides the "
              "priority road's traffic from the left until the ego is a few metres from its line; a "
-             "priority car comes as the ego arrives (seeded timing): yield to it before turning left",
+             "priority car comes as the ego arrives first at its line (the demand's cars ahead of it "
+             "are taken out; seeded timing): yield to it before turning left",
              "priority_junction", ("minor_to_major",), duration=60.0,
              depart_time=45.0, hard=HardEvent(HIDDEN, truck_edge="CS", hidden_route=("WC", "CE"))),
     Scenario("hard_dense_left", "an unprotected left turn on a permissive green across a dense "
