@@ -71,6 +71,35 @@ def test_blocked_ego_ends_the_episode(straight_net):
     assert fixed.end_reason == "time_limit" and fixed.steps == 50
 
 
+def test_a_leader_stuck_for_good_is_no_reason_to_wait(straight_net):
+    """Two cars stand for good across both lanes 40 m ahead of the SUMO-driven ego, which queues
+    behind one of them: a leader while it has stood less than ``stuck_after``, an obstacle after."""
+    held = ("stuck0", "stuck1")
+
+    def block(session, st):
+        if held[0] not in {str(v) for v in st.actors.ids}:
+            if st.ego.lane.startswith(":") or session.time > 30.0:
+                return
+            pos = session.lane_position(st.ego.id) + 40.0
+            edge = st.ego.lane.rsplit("_", 1)[0]
+            for k, vid in enumerate(held):
+                session.add_vehicle(vid, [edge], depart_lane=str(k), depart_pos=f"{pos:.1f}")
+        for vid in held:
+            session.set_actor_speed(vid, 0.0)
+
+    base = spec_for_net(straight_net, None, seed=5, duration=5.0, warmup=5.0)
+    stuck = run_episode(with_route_limits(base, TimeLimits(blocked_after=2.0, stuck_after=3.0)), 5,
+                        controller=block, steps=400)
+    assert stuck.status == "ok", stuck.reason
+    assert stuck.end_reason == BLOCKED and not stuck.ego_arrived
+    # a leader that has stood 3 s no longer excuses the ego; 2 s more of standing end it
+    waited = run_episode(with_route_limits(base, TimeLimits(blocked_after=2.0)), 5,
+                         controller=block, steps=400)
+    assert waited.status == "ok", waited.reason
+    assert waited.end_reason != BLOCKED and waited.steps == 400 and not waited.ego_arrived
+    assert stuck.steps < waited.steps
+
+
 def _state(others: list[tuple[float, float, float, float]], speed: float = 0.0) -> WorldState:
     """The ego at the origin heading +x, and other vehicles (x [m], y [m], heading [rad], speed [m/s])."""
     rows = [(0.0, 0.0, 0.0, speed)] + others

@@ -185,8 +185,9 @@ def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
     """Why a standing ego may be waiting: ``'signal'`` (its next signal within
     ``limits.signal_range`` is not green), ``'leader'`` (a vehicle's box centre lies within
     ``limits.leader_gap`` ahead of the ego's and ``limits.path_half_width`` of its heading line,
-    unless ``stopped(id)`` says it stands at a stop of its own, a parked or broken-down car: an
-    obstacle to pass, not traffic to queue behind),
+    unless ``stopped(id)`` says it is an obstacle to pass, not traffic to queue behind (the loop
+    passes :meth:`Session.is_obstacle`: a parked or broken-down car at a stop of its own, or a car
+    stuck for good)),
     ``'cross_traffic'`` (a vehicle within ``limits.cross_range`` moves at ``limits.cross_speed``
     or more across or against the ego's heading: ``limits.cross_angle`` or more off it; only while
     the ego is within ``limits.cross_range`` of the end of its lane, ``to_junction`` [m], when
@@ -359,7 +360,8 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
                 break
             if limits is not None:
                 if st.ego.speed >= limits.blocked_speed or wait_reason(
-                        st, sig, limits, session.is_stopped, _to_lane_end(session, st)):
+                        st, sig, limits, lambda v: session.is_obstacle(v, limits.stuck_after),
+                        _to_lane_end(session, st)):
                     standing = 0.0
                 else:
                     standing += dt

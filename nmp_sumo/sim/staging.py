@@ -102,6 +102,15 @@ def is_stopped(sumo: ModuleType, vid: str) -> bool:
         return False
 
 
+def standing_time(sumo: ModuleType, vid: str) -> float:
+    """[s] a SUMO vehicle has stood without a break (SUMO's waiting time: speed below 0.1 m/s, a
+    stop of its own not counted); 0 for a vehicle SUMO no longer has."""
+    try:
+        return float(sumo.vehicle.getWaitingTime(vid))
+    except Exception:
+        return 0.0
+
+
 def lane_position(sumo: ModuleType, vid: str) -> float:
     """[m] a SUMO vehicle's front bumper along its current lane."""
     try:
