@@ -77,8 +77,9 @@ class TimeLimits:
     restarts the count: its next signal within ``signal_range`` shows anything but green, a
     vehicle stands within ``leader_gap`` ahead of it in its path (one parked at a SUMO stop of its
     own, a blocker or a broken-down car, does not count: it is to be passed; nor does one that has
-    itself stood for ``stuck_after`` [s], longer than any wait SUMO's own drivers make on the
-    bundled nets: a car stuck for good, as a SUMO driver that cannot make the lane change its route
+    itself stood for ``stuck_after`` [s], longer than a red of the bundled signal programmes
+    (cycles of 80-90 s) and than the longest minor-road time loss measured at priority_junction
+    (150 s, sumo_nets/README.md): a car stuck for good, as a SUMO driver that cannot make the lane change its route
     needs stands at its lane's end, is an obstacle too), or, within
     ``cross_range`` of the end of its lane, a vehicle moving across or against its heading is
     within ``cross_range`` (it yields for a gap).  So a correct wait at a red light, in a queue or
