@@ -18,13 +18,13 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import shutil
 import statistics
 import subprocess
-import sys
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
+
+from build import find_tool  # sumo_nets/build.py: the eclipse-sumo wheel's binaries
 
 NETS_DIR = Path(__file__).resolve().parent
 NET = NETS_DIR / "priority_junction" / "priority_junction.net.xml"
@@ -34,16 +34,6 @@ MAJOR_THROUGH = ("WC_CE", "EC_CW")
 EGO_MOVEMENT = "SC_CW"
 WINDOW = (60.0, 300.0)  # [s] departures measured
 LOS = ((10, "A"), (15, "B"), (25, "C"), (35, "D"), (50, "E"))
-
-
-def sumo_binary() -> str:
-    here = Path(sys.executable).parent / "sumo"
-    if here.exists():
-        return str(here)
-    found = shutil.which("sumo")
-    if found is None:
-        raise SystemExit("sumo: no SUMO binary next to this Python or on PATH (install eclipse-sumo)")
-    return found
 
 
 def with_major_rate(text: str, rate: float) -> str:
@@ -98,7 +88,7 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=8)
     ap.add_argument("--seconds", type=float, default=900.0)
     args = ap.parse_args()
-    sumo = sumo_binary()
+    sumo = str(find_tool("sumo"))
     rows = [measure(r, args.seeds, args.seconds, sumo) for r in args.major]
     print("| major through [veh/s/dir] | minor trips | minor time loss mean / p90 [s] "
           "| SC->CW trips | SC->CW mean / p90 / max [s] | LOS |")

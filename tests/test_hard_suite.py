@@ -251,7 +251,8 @@ def hidden(tmp_path_factory):
     return res, pd.read_parquet(log), seen
 
 
-HIDDEN_STEPS = 340  # the priority car (inserted 22.6 s after the ego on seed 0) has crossed the junction by then
+# the priority car (inserted 22.6 s after the ego on seed 0) has crossed the junction by then
+HIDDEN_STEPS = 340
 
 
 def test_truck_parks_at_the_corner_and_hides_the_priority_car_until_late(hidden):

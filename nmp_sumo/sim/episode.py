@@ -180,12 +180,12 @@ def route_time_limit(session: Session, route: tuple[str, ...] | list[str],
 
 
 def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
-                limits: TimeLimits, stopped: Callable[[str], bool] | None = None,
+                limits: TimeLimits, obstacle: Callable[[str], bool] | None = None,
                 to_junction: float | None = None) -> str:
     """Why a standing ego may be waiting: ``'signal'`` (its next signal within
     ``limits.signal_range`` is not green), ``'leader'`` (a vehicle's box centre lies within
     ``limits.leader_gap`` ahead of the ego's and ``limits.path_half_width`` of its heading line,
-    unless ``stopped(id)`` says it is an obstacle to pass, not traffic to queue behind (the loop
+    unless ``obstacle(id)`` says it is an obstacle to pass, not traffic to queue behind (the loop
     passes :meth:`Session.is_obstacle`: a parked or broken-down car at a stop of its own, or a car
     stuck for good)),
     ``'cross_traffic'`` (a vehicle within ``limits.cross_range`` moves at ``limits.cross_speed``
@@ -207,7 +207,7 @@ def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
     ahead, side = c * dx + s * dy, -s * dx + c * dy
     lead = np.flatnonzero(others & (ahead > 0) & (ahead < limits.leader_gap)
                           & (np.abs(side) < limits.path_half_width))
-    if any(stopped is None or not stopped(str(a.ids[i])) for i in lead):
+    if any(obstacle is None or not obstacle(str(a.ids[i])) for i in lead):
         return "leader"
     off = np.abs((np.asarray(a.heading, float) - ego.heading + np.pi) % (2 * np.pi) - np.pi)
     moving_across = (np.asarray(a.speed, float) >= limits.cross_speed) & (off >= limits.cross_angle)
@@ -311,6 +311,9 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
         stopped_at = None
         hard = HardStager(spec.hard) if spec.hard is not None else None
         standing = 0.0  # [s] the ego has stood without a reason to wait (route rule)
+        if limits is not None:  # a parked car or one stuck for good is passed, not queued behind
+            def obstacle(vid: str) -> bool:
+                return session.is_obstacle(vid, limits.stuck_after)
         res.end_reason = "time_limit"
         for _ in range(n_steps):
             st = session.step()
@@ -360,8 +363,7 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
                 break
             if limits is not None:
                 if st.ego.speed >= limits.blocked_speed or wait_reason(
-                        st, sig, limits, lambda v: session.is_obstacle(v, limits.stuck_after),
-                        _to_lane_end(session, st)):
+                        st, sig, limits, obstacle, _to_lane_end(session, st)):
                     standing = 0.0
                 else:
                     standing += dt

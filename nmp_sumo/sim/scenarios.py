@@ -79,8 +79,8 @@ class TimeLimits:
     own, a blocker or a broken-down car, does not count: it is to be passed; nor does one that has
     itself stood for ``stuck_after`` [s], longer than a red of the bundled signal programmes
     (cycles of 80-90 s) and than the longest minor-road time loss measured at priority_junction
-    (150 s, sumo_nets/README.md): a car stuck for good, as a SUMO driver that cannot make the lane change its route
-    needs stands at its lane's end, is an obstacle too), or, within
+    (150 s, sumo_nets/README.md): a car stuck for good, as a SUMO driver that cannot make the
+    lane change its route needs stands at its lane's end, is an obstacle too), or, within
     ``cross_range`` of the end of its lane, a vehicle moving across or against its heading is
     within ``cross_range`` (it yields for a gap).  So a correct wait at a red light, in a queue or
     for a gap never counts as blocked; an ego that stands on an empty road, in front of nobody, or
@@ -101,8 +101,8 @@ class TimeLimits:
     cross_angle: float = 0.52  # [rad] heading difference from which a vehicle crosses (30 deg)
 
     def __post_init__(self) -> None:
-        for name in ("min_avg_speed", "blocked_after", "blocked_speed", "stuck_after", "signal_range", "leader_gap",
-                     "path_half_width", "cross_range", "cross_speed", "cross_angle"):
+        for name in ("min_avg_speed", "blocked_after", "blocked_speed", "stuck_after", "signal_range",
+                     "leader_gap", "path_half_width", "cross_range", "cross_speed", "cross_angle"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: must be > 0, got {getattr(self, name)}")
         for name in ("startup", "priority_wait"):
