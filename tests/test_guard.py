@@ -390,6 +390,7 @@ def test_a_red_line_only_a_harder_stop_would_keep_is_no_emergency_brake(monkeypa
         return ((xy[:, :, 0] + 0.5 * ego_length) >= 2.25 + 9.0).any(1).astype(np.int64)
 
     monkeypatch.setattr(guard_mod, "red_line_crossings", wide_red_line)
+    monkeypatch.setattr(guard_mod, "yield_line_stops", lambda xy, *a: np.zeros(len(xy), np.int64))
     preset = get_preset("tiny")
     world = SimpleNamespace(signals=())
     plans = []

@@ -295,6 +295,34 @@ def test_the_planner_guard_counts_front_bumper_crossings_of_a_red_line(nets):
 
 
 
+def test_the_guard_charges_a_candidate_that_would_stop_past_a_yield_line():
+    """priority_junction's side road SC_0 must yield: a candidate that carries the front bumper
+    over its stop line and stands there is charged; one that goes through, or stops short, is not;
+    nor is the same stop past the main road's line (EC_0), which has priority."""
+    from nmp_sumo.planning.guard import yield_line_stops
+
+    vm = load_vector_map(ROOT / "sumo_nets" / "priority_junction" / "priority_junction.net.xml")
+    q = MapQueries(vm)
+    yield_lanes = {str(vm.lane_ids[vm.stop_lane[k]]) for k in q.yield_stop_lines()}
+    assert yield_lanes == {"SC_0", "NC_0"}
+    end = vm.lane_polyline(vm.lane_lookup["SC_0"])[-1]
+    pose = (end[0], end[1] - 11.0, np.pi / 2)  # on SC_0, 11 m before its stop line, heading north
+    s = np.array([0.0, 0.35, 0.6, 0.8, 0.93, 0.99, 1.0])  # braking to a stand at t = 3 s
+    x = np.linspace(0.0, 1.0, 7)
+    cands = np.stack([np.stack([24.0 * x, 0 * x], 1),  # through at 8 m/s
+                      np.stack([9.5 * s, 0 * s], 1),  # stands with the bumper 0.75 m over
+                      np.stack([8.0 * s, 0 * s], 1),  # stands with the bumper 0.75 m short
+                      np.stack([4.0 + 8.0 * x, 0 * x], 1)])  # over it at 2.7 m/s, still going
+    h = np.zeros(cands.shape[:2])
+    assert yield_line_stops(cands, h, 4.5, pose, q, 1.0, 0.5).tolist() == [0, 1, 0, 0]
+    assert yield_line_stops(cands, h, 4.5, pose, q, 0.0, 0.5).tolist() == [0, 0, 0, 0]  # off
+    main = vm.lane_polyline(vm.lane_lookup["EC_0"])[-1]
+    d = vm.lane_polyline(vm.lane_lookup["EC_0"])[-1] - vm.lane_polyline(vm.lane_lookup["EC_0"])[-2]
+    heading = float(np.arctan2(d[1], d[0]))
+    back = main - 11.0 * np.array([np.cos(heading), np.sin(heading)])
+    assert yield_line_stops(cands, h, 4.5, (back[0], back[1], heading), q, 1.0, 0.5).tolist() == [0, 0, 0, 0]
+
+
 def test_red_line_crossings_equal_the_map_query_on_the_world_frame_front_bumper_path(nets):
     """The guard's compiled count is MapQueries.crosses_red_stop_line of the front-bumper steps."""
     from nmp_sumo.geometry import ego_to_world

@@ -26,6 +26,14 @@ step from the one before carries the ego's front-bumper point across, in the lan
 the stop line of a lane whose every signal is red (:meth:`MapQueries.crosses_red_stop_line`,
 the rule of the loss's gamma term; the signal state is the live one the map raster draws).  It
 keeps the ego from creeping over a red line, which a cost with a soft ramp at the line allows.
+At an unsignalised junction the count takes the yield line the same way: a candidate that carries
+the front bumper over the stop line of a lane that must yield (the side road of a priority
+junction) and is still slower than ``yield_exit_speed`` at the horizon's end would stop in the
+junction, and counts one.  The learned cost stops the ego about a metre past SUMO's stop line;
+there SUMO's drivers on the main road take it for a vehicle in the junction and stand for it,
+while its cost keeps it standing for them: on priority_yield the ego stood at the line to the
+time limit in 10 of 10 episodes (docs/results.md).  A candidate that enters and keeps going, or
+stops before the line, is not charged; once past the line nothing is.
 
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
 the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
@@ -86,6 +94,10 @@ class GuardConfig:
     # same way, and the best is taken if it hits fewer obstacles
     emergency_decel: float = 8.0
     emergency_samples: int = 2000
+    # the yield line (module docstring): a candidate that carries the front bumper over the stop
+    # line of a lane that must yield at an unsignalised junction counts one hit when its last
+    # step is slower than yield_exit_speed [m/s] (0: off): it would stand in the junction
+    yield_exit_speed: float = 1.0
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -105,6 +117,8 @@ class GuardConfig:
             raise ValueError(f"emergency_decel: must be 0 (off) or > 0 [m/s^2], got {self.emergency_decel}")
         if not (isinstance(self.emergency_samples, int) and self.emergency_samples >= 1):
             raise ValueError(f"emergency_samples: must be an integer >= 1, got {self.emergency_samples!r}")
+        if not self.yield_exit_speed >= 0:
+            raise ValueError(f"yield_exit_speed: must be >= 0 [m/s] (0: off), got {self.yield_exit_speed}")
         if not self.lidar_min_height >= 0:
             raise ValueError(f"lidar_min_height: must be >= 0 [m], got {self.lidar_min_height}")
         if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
@@ -363,20 +377,51 @@ def red_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, e
     at ``ego_pose`` (world x, y, heading), the waypoints whose step carries the front-bumper point
     over a red stop line (``queries``: the net's :class:`MapQueries`; ``signals``: the live
     :class:`SignalLink` states)."""
+    red = queries.red_stop_lines(signals) if signals else np.zeros(0, np.int64)
+    return stop_line_crossings(xy, heading, ego_length, ego_pose, queries, red)
+
+
+def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose, queries,
+                     exit_speed: float, plan_dt: float) -> np.ndarray:
+    """``(N,)`` int, 0 or 1: the candidates (as :func:`red_line_crossings`) that carry the
+    front-bumper point over the stop line of a lane that must yield at an unsignalised junction
+    (:meth:`MapQueries.yield_stop_lines`) and are slower than ``exit_speed`` [m/s] over their last
+    step, ``plan_dt`` [s]: they would stop in the junction, not cross it (module docstring)."""
+    xy = np.asarray(xy, np.float64)
+    n = xy.shape[0]
+    if exit_speed <= 0 or n == 0 or xy.shape[1] < 2:
+        return np.zeros(n, np.int64)
+    last = np.hypot(*(xy[:, -1] - xy[:, -2]).T) / float(plan_dt)
+    slow = last < exit_speed
+    if not slow.any():
+        return np.zeros(n, np.int64)
+    out = np.zeros(n, np.int64)
+    k = np.nonzero(slow)[0]
+    crossed = stop_line_crossings(xy[k], np.asarray(heading)[k], ego_length, ego_pose, queries,
+                                  queries.yield_stop_lines())
+    out[k] = crossed > 0
+    return out
+
+
+def stop_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose,
+                        queries, lines: np.ndarray) -> np.ndarray:
+    """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` in the frame of the ego
+    at ``ego_pose``, the waypoints whose step carries the front-bumper point over one of the stop
+    lines ``lines`` (indices into ``queries.vm.stop_lane``) in its lane's direction of travel."""
     xy = np.asarray(xy, np.float64)
     n, t = xy.shape[:2]
-    red = queries.red_stop_lines(signals) if signals else np.zeros(0, np.int64)
-    if len(red) == 0:
+    lines = np.asarray(lines, np.int64)
+    if len(lines) == 0 or n == 0:
         return np.zeros(n, np.int64)
-    # no red stop line within the candidates' reach: nothing to cross (the common case, cheaply)
-    ends = queries.vm.stop_pts[red]  # (R, 2, 2) world
+    # no such stop line within the candidates' reach: nothing to cross (the common case, cheaply)
+    ends = queries.vm.stop_pts[lines]  # (R, 2, 2) world
     mid = ends.mean(1)
     half = 0.5 * np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1)
     reach = float(np.abs(xy).max()) * np.sqrt(2.0) + float(ego_length)  # an upper bound
     near = np.hypot(mid[:, 0] - ego_pose[0], mid[:, 1] - ego_pose[1]) <= reach + half
     if not near.any():
         return np.zeros(n, np.int64)
-    lines = red[near]  # the red stop lines within reach (the same answer as all of them)
+    lines = lines[near]  # the stop lines within reach (the same answer as all of them)
     return _red_kernel(np.ascontiguousarray(xy), np.ascontiguousarray(heading, np.float64),
                        0.5 * float(ego_length), float(ego_pose[0]), float(ego_pose[1]),
                        float(ego_pose[2]), np.ascontiguousarray(queries.vm.stop_pts[lines], np.float64),
@@ -391,7 +436,7 @@ def _cross(ox, oy, ax, ay, bx, by):
 @njit(cache=True)
 def _red_kernel(xy, heading, half_length, ex, ey, eh, stops, direction):
     """:meth:`MapQueries.crosses_red_stop_line` of the front-bumper steps, summed over t, for
-    the given (red) stop lines ``stops (R, 2, 2)`` (world) and their ``direction (R, 2)``."""
+    the given stop lines ``stops (R, 2, 2)`` (world) and their ``direction (R, 2)``."""
     n, t_n = heading.shape
     c, s = np.cos(eh), np.sin(eh)
     out = np.zeros(n, np.int64)
@@ -498,6 +543,9 @@ class GuardStep:
         if self.guard.queries is not None and world is not None:
             hits += red_line_crossings(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
                                        world.signals)
+        if self.guard.queries is not None and cfg.yield_exit_speed > 0:
+            hits += yield_line_stops(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
+                                     cfg.yield_exit_speed, self.guard.preset.time.plan_dt)
         if not hits.any():
             return None
         return (self.guard.hit_cost * hits).astype(np.float32)

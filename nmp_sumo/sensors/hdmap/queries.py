@@ -354,6 +354,11 @@ class MapQueries:
         stops = [k for i, st in state.items() if st and st <= RED_STATES for k in self._stops_of_lane.get(i, ())]
         return np.array(sorted(stops), dtype=np.int64)
 
+    def yield_stop_lines(self) -> np.ndarray:
+        """Indices into ``vm.stop_lane`` of the stop lines of lanes that must yield at an
+        unsignalised junction (``vm.lane_yield``: the side road of a priority junction)."""
+        return np.nonzero(self.vm.lane_yield[self.vm.stop_lane])[0].astype(np.int64)
+
     def crosses_red_stop_line(self, path_xy: np.ndarray, signals: Sequence[SignalLink]) -> np.ndarray:
         """Paths ``(T, 2)`` or ``(N, T, 2)`` [m] -> ``(T,)`` / ``(N, T)`` bool: element ``t`` is True
         when the step ``path[t-1] -> path[t]`` crosses, in the lane's direction of travel, the stop
