@@ -28,6 +28,12 @@ def test_turns_and_straight_by_hand():
     assert classify_maneuver(_arc(-0.05)) == "right"
     assert classify_maneuver(_arc(0.01)) == "straight"  # 14 deg: under 20
     assert classify_maneuver(_arc(0.05, speed=0.5)) is None  # 1.5 m: no manoeuvre
+    # from a stand at 2 m/s^2: 0.25 m in the first 0.5 s is still standing; 9 m in all
+    go = np.stack([0.5 * 2.0 * T ** 2 * 0.99, 0 * T], -1)
+    assert classify_maneuver(go) == "straight"
+    assert classify_maneuver(go, starts=True) == "start"
+    assert classify_maneuver(_arc(0.0), starts=True) == "straight"  # 4 m in its first step
+    assert classify_maneuver(_arc(0.05, speed=0.5), starts=True) is None
 
 
 def test_leaving_the_route_mask():

@@ -56,6 +56,10 @@ class TrainConfig:
     # count of its manoeuvre: left, right, straight, none) ** turn_balance (seeded per step);
     # 0 = every sample equally often (the paper), 1 = every manoeuvre equally often
     turn_balance: float = 0.0
+    # with turn balancing, a demonstration that moves off from a stand is a class of its own
+    # ("start", :func:`nmp_sumo.dataset.maneuvers.classify_maneuver`): going at a green light or
+    # into a gap at a yield line, otherwise a few per cent of the samples at a line
+    start_class: bool = False
     # global rotation augmentation (:mod:`nmp_sumo.training.augment`): the share of training
     # samples whose raster and boxes turn by an angle uniform in +-rot_aug_deg about the ego;
     # those samples train perception only (their planning loss is dropped)
@@ -93,6 +97,10 @@ class TrainConfig:
         check_precision(self.precision)
         if not 0 <= self.turn_balance <= 1:
             raise ValueError(f"turn_balance: must be in [0, 1], got {self.turn_balance}")
+        if not isinstance(self.start_class, bool):
+            raise ValueError(f"start_class: must be true or false, got {self.start_class!r}")
+        if self.start_class and self.turn_balance == 0:
+            raise ValueError("start_class: balances the start class only with turn_balance > 0")
         if not 0 <= self.rot_aug <= 1:
             raise ValueError(f"rot_aug: must be in [0, 1], got {self.rot_aug}")
         if not 0 < self.rot_aug_deg <= 180:

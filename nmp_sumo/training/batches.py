@@ -56,7 +56,7 @@ def turn_weights(ds: SampleDataset, cfg: TrainConfig) -> np.ndarray | None:
     if cfg.turn_balance == 0:
         return None
     demos = ds.demos() if hasattr(ds, "demos") else np.stack([ds[i].demo for i in range(len(ds))])
-    return balance_weights([classify_maneuver(d) for d in demos], cfg.turn_balance)
+    return balance_weights([classify_maneuver(d, starts=cfg.start_class) for d in demos], cfg.turn_balance)
 
 
 def negative_seed(seed: int, step: int, index: int) -> int:

@@ -6,7 +6,7 @@
 #   bash training/recipes/cpu_mix_yield.sh      # from the repository root, after `make install`
 #
 # Stage 1 is training/recipes/cpu_mix.sh (its dataset at $MIX, its exported model at $INIT).
-# Resumable: `generate` skips finished episodes (the same seed gives the same bytes), and a re-run
+# SKIP_GENERATE=1 or SKIP_TRAIN=1 runs one step alone. Resumable: `generate` skips finished episodes (the same seed gives the same bytes), and a re-run
 # of `train` continues from $RUN/last.pt. The two datasets train as one (a repeated --data).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -25,6 +25,8 @@ if [ "${SKIP_GENERATE:-0}" != 1 ]; then
     --routes sumo_nets/roundabout/roundabout.rou.xml --episodes "$SYN_EPISODES" --seed 5000 \
     --duration 40 --egos 6 --stride 4 --out "$SYN" --workers 2
 fi
+
+[ "${SKIP_TRAIN:-0}" = 1 ] && exit 0
 
 RESUME=()
 [ -f "$RUN/last.pt" ] && RESUME=(--resume)
