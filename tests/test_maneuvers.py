@@ -83,3 +83,20 @@ def test_turn_balanced_batches_are_seeded_and_balanced():
     assert 0.6 < turns < 0.73  # 2/3 expected, against 0.1 unbalanced
     with pytest.raises(ValueError, match="turn_balance"):
         TrainConfig(turn_balance=-0.1)
+
+
+def test_start_class_gives_moving_off_from_a_stand_its_own_share():
+    from types import SimpleNamespace
+
+    from nmp_sumo.model.config import TrainConfig
+    from nmp_sumo.training.batches import turn_weights
+
+    go = np.stack([0.99 * T ** 2, 0 * T], -1)  # from a stand at 2 m/s^2
+    demos = np.stack([_arc(0.0)] * 6 + [go] * 2)
+    ds = SimpleNamespace(demos=lambda: demos)
+    plain = turn_weights(ds, TrainConfig(turn_balance=1.0))
+    np.testing.assert_allclose(plain, np.full(8, 1 / 8))  # all straight: one class
+    w = turn_weights(ds, TrainConfig(turn_balance=1.0, start_class=True))
+    assert w[6:].sum() == pytest.approx(0.5)  # two classes, half each
+    with pytest.raises(ValueError, match="start_class"):
+        TrainConfig(start_class=True)  # nothing to balance without turn_balance
