@@ -31,8 +31,8 @@ the front bumper over the stop line of a lane that must yield (the side road of 
 junction) and is still slower than ``yield_exit_speed`` at the horizon's end would stop in the
 junction, and counts one.  The learned cost stops the ego about a metre past SUMO's stop line;
 there SUMO's drivers on the main road take it for a vehicle in the junction and stand for it,
-while its cost keeps it standing for them: on priority_yield the ego stood at the line to the
-time limit in 10 of 10 episodes (docs/results.md).  A candidate that enters and keeps going, or
+while its cost keeps it standing for them (traced on priority_yield seed 0: a deadlock from
+268 s to the limit; no seed of 0-9 arrived, docs/results.md).  A candidate that enters and keeps going, or
 stops before the line, is not charged; once past the line nothing is.
 
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
