@@ -321,6 +321,22 @@ def test_the_guard_charges_a_candidate_that_would_stop_past_a_yield_line():
     heading = float(np.arctan2(d[1], d[0]))
     back = main - 11.0 * np.array([np.cos(heading), np.sin(heading)])
     assert yield_line_stops(cands, h, 4.5, (back[0], back[1], heading), q, 1.0, 0.5).tolist() == [0, 0, 0, 0]
+    # the guard's penalty takes it: one hit's cost for the stop over the line, and off at 0
+    from types import SimpleNamespace
+
+    from nmp_sumo.config import get_preset
+    from nmp_sumo.planning.guard import CollisionGuard, GuardConfig, GuardStep
+
+    inp = SimpleNamespace(ego=SimpleNamespace(length=4.5, width=1.8), world=None)
+    class _Cands(SimpleNamespace):
+        def __len__(self):
+            return len(self.xy)
+
+    c = _Cands(xy=cands, heading=h)
+    for cfg, want in ((GuardConfig(), [0, 1, 0, 0]), (GuardConfig(yield_exit_speed=0.0), None)):
+        g = CollisionGuard(cfg, get_preset("cpu"), 1.0, q)
+        pen = GuardStep(g, inp, pose, np.zeros((0, 7, 5)), None).penalty(c)
+        assert (pen is None) if want is None else (pen / g.hit_cost).tolist() == want
 
 
 def test_red_line_crossings_equal_the_map_query_on_the_world_frame_front_bumper_path(nets):
