@@ -80,8 +80,9 @@ def recorded(tmp_path_factory):
 
 @pytest.mark.slow
 def test_bf16_planner_forward_stays_close_to_fp32(recorded):
-    """Tolerance: the cost volume within 1.0 of fp32 everywhere (the learned costs span about
-    +-50; measured up to 0.47).  The argmin of 10,000 candidates is the same, or one whose fp32
+    """Tolerance: the cost volume within 1.5 % of the fp32 volume's span (max - min) everywhere
+    (bf16 keeps 8 bits of mantissa, 0.4 %; the shipped costs span about -60..+57 and differ by up
+    to 0.97, 0.8 %).  The argmin of 10,000 candidates is the same, or one whose fp32
     cost is within 1 % of the candidates' cost spread of the fp32 optimum, in at least 95 % of
     the inputs; bit-identical argmins happen in 70-95 % (near-ties among 10,000 candidates)."""
     model, preset, _, _ = load_checkpoint(shipped_checkpoint())
@@ -97,7 +98,8 @@ def test_bf16_planner_forward_stays_close_to_fp32(recorded):
         for prec in ("fp32", "bf16"):
             with torch.no_grad(), autocast(prec):
                 cost[prec] = fast.cost_volume(x)[0].float().contiguous()
-        assert float((cost["bf16"] - cost["fp32"]).abs().max()) <= 1.0
+        span = float(cost["fp32"].max() - cost["fp32"].min())
+        assert float((cost["bf16"] - cost["fp32"]).abs().max()) <= 0.015 * span
         p32, p16 = (plan(cost[k], s.init_speed, s.init_curvature, g, preset.time, 10_000, seed=int(i))
                     for k in ("fp32", "bf16"))
         sc = _score_kernel(cost["fp32"].numpy(), np.ascontiguousarray(p32.candidates.xy, np.float32),

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The cpu-preset NMP fine-tuned from the shipped model on a mix of every bundled net: the five
+# The cpu-preset NMP fine-tuned from cpu_v3v (training/checkpoints/cpu_v3v.pt) on a mix of every bundled net: the five
 # synthetic scenarios, the roundabout and the three real cities, 40 s episodes with 6 egos.
 #
 #   bash training/recipes/cpu_mix.sh          # from the repository root, after `make install`
@@ -31,7 +31,7 @@ fi
 RESUME=()
 [ -f "$RUN/last.pt" ] && RESUME=(--resume)
 "$BIN/nmp-sumo" train --data "$DATA" --preset cpu --out "$RUN" --steps "$STEPS" "${RESUME[@]}" \
-  --set init_from=nmp_sumo/model/weights/nmp_cpu.pt --set loss.cls_loss=focal \
+  --set init_from=training/checkpoints/cpu_v3v.pt --set loss.cls_loss=focal \
   --set loss.violation_weight=1 --set rot_aug=0.3 --set rot_aug_deg=45 --set turn_balance=0.5 \
   --set lr=5e-4 --set warmup_steps=200 --set num_workers=1 --set val_every=1000 --set val_batches=8 \
   --set ckpt_every=250
