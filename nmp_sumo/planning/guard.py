@@ -32,13 +32,14 @@ junction) and is still slower than ``yield_exit_speed`` at the horizon's end wou
 junction, and counts one.  The learned cost stops the ego about a metre past SUMO's stop line;
 there SUMO's drivers on the main road take it for a vehicle in the junction and stand for it,
 while its cost keeps it standing for them (traced on priority_yield seed 0: a deadlock from
-268 s to the limit; no seed of 0-9 arrived, docs/results.md).  A candidate that enters and keeps going, or
-stops before the line, is not charged; once past the line nothing is.
+268 s to the limit).  A candidate that enters and keeps going, or stops before the line, is not
+charged; once past the line nothing is.
 
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
 the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
-degrees (median heading error 24 / 36 degrees for vehicles 15-35 / 35-60 degrees off the ego's
-heading, README, detection orientation), and its forecasts move them along that wrong heading.  A
+degrees (median heading error 9.6 / 7.3 degrees for vehicles 15-35 / 35-60 degrees off the ego's
+heading, 24 / 36 before rotation augmentation; docs/results.md, detection orientation), and its
+forecasts move them along that wrong heading.  A
 vehicle whose centre is on a lane's centre line drives along that lane, so a detection within
 ``lane_offset`` of a centre line whose heading is ``lane_min_angle``-``lane_max_angle`` off the
 closest-aligned such lane is turned onto it, its forecast path turned with it about the present
