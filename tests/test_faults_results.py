@@ -127,3 +127,16 @@ def test_drive_exits_3_with_a_count_when_episodes_fail_and_still_writes_the_summ
     assert "| acc |" in (out / "results.md").read_text() and (out / "results.csv").is_file()
     lines = (out / "episodes" / "acc" / "pedestrian_only.jsonl").read_text().splitlines()
     assert [json.loads(x)["status"] for x in lines] == ["failed", "failed"]
+
+
+def test_a_second_seed_range_into_the_same_folder_adds_to_the_row(tmp_path):
+    """Seeds 10-11 after seeds 0-1 of the same planner and settings make a 4-episode row; a run
+    with another checkpoint replaces the row, as it measures something else."""
+    write_outputs(tmp_path, [_episode("nmp", 0), _episode("nmp", 1)])
+    write_outputs(tmp_path, [_episode("nmp", 10), _episode("nmp", 11)])
+    path = tmp_path / "episodes" / "nmp" / "traffic_light.jsonl"
+    assert [json.loads(x)["seed"] for x in path.read_text().splitlines()] == [0, 1, 10, 11]
+    assert json.loads((tmp_path / "summary.json").read_text())["nmp"]["traffic_light"]["episodes"] == 4
+    other = {**_episode("nmp", 12), "checkpoint": "other.pt"}
+    write_outputs(tmp_path, [other])
+    assert [json.loads(x)["seed"] for x in path.read_text().splitlines()] == [12]

@@ -498,16 +498,17 @@ def write_outputs(out_dir: Path, results: list[dict]) -> dict:
     for r in results:
         by.setdefault((r["planner"], r["suite"]), []).append(r)
     for (planner, suite), rs in list(by.items()):
-        if planner == "sumo":
-            # The SUMO driver's reference episodes depend only on the seed and reference_kind and
-            # are reused across runs into one folder: keep the stored seeds this run did not touch,
-            # so a 10-seed run after a 20-seed one neither drops ten of them nor shrinks the row.
-            seeds = {r["seed"] for r in rs}
-            kinds = {reference_kind(r) for r in rs}
-            kept = [r for s, r in load_episodes(out_dir, planner, suite).items()
-                    if s not in seeds and reference_kind(r) in kinds]
-            by[(planner, suite)] = rs = rs + kept
-            results = results + kept
+        # Keep the stored seeds this run did not touch when they ran the same way (run_kind; the
+        # SUMO driver's reference episodes depend only on reference_kind and are reused across
+        # runs into one folder): a run of seeds 10-19 after one of seeds 0-9 makes a 20-seed row,
+        # and a 10-seed run after a 20-seed one neither drops ten of them nor shrinks the row.
+        seeds = {r["seed"] for r in rs}
+        kind = reference_kind if planner == "sumo" else run_kind
+        kinds = {kind(r) for r in rs}
+        kept = [r for s, r in load_episodes(out_dir, planner, suite).items()
+                if s not in seeds and kind(r) in kinds]
+        by[(planner, suite)] = rs = rs + kept
+        results = results + kept
     check_outputs(out_dir, list(by))
     summary = merge_summary(out_dir / "summary.json", aggregate(results))
     for (planner, suite), rs in by.items():
@@ -524,6 +525,12 @@ def reference_kind(r: dict) -> tuple:
     """What a SUMO-driver episode line depends on besides its scenario and seed: (steps, time
     rule, ``--set`` items); a line that predates the time rule ran the fixed one."""
     return r.get("steps"), r.get("time_rule", "fixed"), tuple(r.get("set", ()))
+
+
+def run_kind(r: dict) -> tuple:
+    """What a planner's episode line depends on besides its scenario and seed: reference_kind's
+    and the checkpoint, commitment and guard it ran with."""
+    return reference_kind(r) + (r.get("checkpoint"), r.get("commitment"), r.get("guard"))
 
 
 def load_episodes(out_dir: Path, planner: str, suite: str) -> dict[int, dict]:
