@@ -210,18 +210,19 @@ def test_drive_cli_writes_the_summary_and_a_failed_job_does_not_stop_the_others(
     md = (out / "results.md").read_text()
     assert "- **warning**: acc: 1 of 2 episodes had no other vehicle within the BEV grid" in md
     assert "(seed 12)" in md
-    # a shorter run into the same folder reuses the SUMO reference of seed 12 and keeps seed 13's
+    # a shorter run into the same folder reuses the SUMO reference of seed 12 and keeps seed 13's,
+    # and keeps acc's seed 13 too (the same settings): nothing a run did not redo is dropped
     assert drive_main(["--planner", "acc", "--scenario", "priority_yield", "--episodes", "1", "--seed", "12",
                        "--out", str(out), "--workers", "1", "--steps", "40"]) == 0
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["acc"]["priority_yield"]["episodes"] == 1
+    assert summary["acc"]["priority_yield"]["episodes"] == 2
     assert summary["sumo"]["priority_yield"]["episodes"] == 2
     assert len((out / "episodes" / "sumo" / "priority_yield.jsonl").read_text().splitlines()) == 2
     # an interrupted run leaves each finished episode in a partial file; the same command again
     # reuses those (same seed, steps, checkpoint, commitment) and runs only the rest
     ep_file = out / "episodes" / "acc" / "priority_yield.jsonl"
     lines = [json.loads(x) for x in ep_file.read_text().splitlines()]
-    assert [r["seed"] for r in lines] == [12] and not partial_path(out, "acc", "priority_yield").exists()
+    assert [r["seed"] for r in lines] == [12, 13] and not partial_path(out, "acc", "priority_yield").exists()
     done = dict(lines[0], wall_s=12345.0)  # a marker: only a reused line has it
     other_steps = dict(lines[0], seed=13, steps=30)  # another command's episode: not reused
     partial_path(out, "acc", "priority_yield").write_text(
