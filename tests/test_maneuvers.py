@@ -98,5 +98,4 @@ def test_start_class_gives_moving_off_from_a_stand_its_own_share():
     np.testing.assert_allclose(plain, np.full(8, 1 / 8))  # all straight: one class
     w = turn_weights(ds, TrainConfig(turn_balance=1.0, start_class=True))
     assert w[6:].sum() == pytest.approx(0.5)  # two classes, half each
-    with pytest.raises(ValueError, match="start_class"):
-        TrainConfig(start_class=True)  # nothing to balance without turn_balance
+    assert turn_weights(ds, TrainConfig(start_class=True)) is None  # turn_balance 0: uniform epochs

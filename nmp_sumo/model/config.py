@@ -56,7 +56,8 @@ class TrainConfig:
     # count of its manoeuvre: left, right, straight, none) ** turn_balance (seeded per step);
     # 0 = every sample equally often (the paper), 1 = every manoeuvre equally often
     turn_balance: float = 0.0
-    # with turn balancing, a demonstration that moves off from a stand is a class of its own
+    # with turn balancing (no effect at turn_balance 0), a demonstration that moves off from a
+    # stand is a class of its own
     # ("start", :func:`nmp_sumo.dataset.maneuvers.classify_maneuver`): going at a green light or
     # into a gap at a yield line, otherwise a few per cent of the samples at a line
     start_class: bool = False
@@ -99,8 +100,6 @@ class TrainConfig:
             raise ValueError(f"turn_balance: must be in [0, 1], got {self.turn_balance}")
         if not isinstance(self.start_class, bool):
             raise ValueError(f"start_class: must be true or false, got {self.start_class!r}")
-        if self.start_class and self.turn_balance == 0:
-            raise ValueError("start_class: balances the start class only with turn_balance > 0")
         if not 0 <= self.rot_aug <= 1:
             raise ValueError(f"rot_aug: must be in [0, 1], got {self.rot_aug}")
         if not 0 < self.rot_aug_deg <= 180:
