@@ -316,10 +316,10 @@ def test_the_guard_charges_a_candidate_that_would_stop_past_a_yield_line():
     h = np.zeros(cands.shape[:2])
     assert yield_line_stops(cands, h, 4.5, pose, q, 1.0, 0.5).tolist() == [0, 1, 0, 0]
     assert yield_line_stops(cands, h, 4.5, pose, q, 0.0, 0.5).tolist() == [0, 0, 0, 0]  # off
-    main = vm.lane_polyline(vm.lane_lookup["EC_0"])[-1]
-    d = vm.lane_polyline(vm.lane_lookup["EC_0"])[-1] - vm.lane_polyline(vm.lane_lookup["EC_0"])[-2]
+    ec = vm.lane_polyline(vm.lane_lookup["EC_0"])
+    d = ec[-1] - ec[-2]
     heading = float(np.arctan2(d[1], d[0]))
-    back = main - 11.0 * np.array([np.cos(heading), np.sin(heading)])
+    back = ec[-1] - 11.0 * np.array([np.cos(heading), np.sin(heading)])
     assert yield_line_stops(cands, h, 4.5, (back[0], back[1], heading), q, 1.0, 0.5).tolist() == [0, 0, 0, 0]
     # the guard's penalty takes it: one hit's cost for the stop over the line, and off at 0
     from types import SimpleNamespace

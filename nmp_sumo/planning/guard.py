@@ -389,18 +389,13 @@ def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego
     (:meth:`MapQueries.yield_stop_lines`) and are slower than ``exit_speed`` [m/s] over their last
     step, ``plan_dt`` [s]: they would stop in the junction, not cross it (module docstring)."""
     xy = np.asarray(xy, np.float64)
-    n = xy.shape[0]
-    if exit_speed <= 0 or n == 0 or xy.shape[1] < 2:
-        return np.zeros(n, np.int64)
-    last = np.hypot(*(xy[:, -1] - xy[:, -2]).T) / float(plan_dt)
-    slow = last < exit_speed
-    if not slow.any():
-        return np.zeros(n, np.int64)
-    out = np.zeros(n, np.int64)
-    k = np.nonzero(slow)[0]
-    crossed = stop_line_crossings(xy[k], np.asarray(heading)[k], ego_length, ego_pose, queries,
-                                  queries.yield_stop_lines())
-    out[k] = crossed > 0
+    out = np.zeros(len(xy), np.int64)
+    if exit_speed <= 0 or len(xy) == 0 or xy.shape[1] < 2:
+        return out
+    slow = np.nonzero(np.hypot(*(xy[:, -1] - xy[:, -2]).T) / float(plan_dt) < exit_speed)[0]
+    if len(slow):  # only the slow ones can stop in the junction: count their crossings alone
+        out[slow] = stop_line_crossings(xy[slow], np.asarray(heading)[slow], ego_length, ego_pose,
+                                        queries, queries.yield_stop_lines()) > 0
     return out
 
 
@@ -423,7 +418,7 @@ def stop_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, 
     if not near.any():
         return np.zeros(n, np.int64)
     lines = lines[near]  # the stop lines within reach (the same answer as all of them)
-    return _red_kernel(np.ascontiguousarray(xy), np.ascontiguousarray(heading, np.float64),
+    return _stop_line_kernel(np.ascontiguousarray(xy), np.ascontiguousarray(heading, np.float64),
                        0.5 * float(ego_length), float(ego_pose[0]), float(ego_pose[1]),
                        float(ego_pose[2]), np.ascontiguousarray(queries.vm.stop_pts[lines], np.float64),
                        np.ascontiguousarray(queries.stop_direction[lines], np.float64))
@@ -435,7 +430,7 @@ def _cross(ox, oy, ax, ay, bx, by):
 
 
 @njit(cache=True)
-def _red_kernel(xy, heading, half_length, ex, ey, eh, stops, direction):
+def _stop_line_kernel(xy, heading, half_length, ex, ey, eh, stops, direction):
     """:meth:`MapQueries.crosses_red_stop_line` of the front-bumper steps, summed over t, for
     the given stop lines ``stops (R, 2, 2)`` (world) and their ``direction (R, 2)``."""
     n, t_n = heading.shape

@@ -228,6 +228,8 @@ class MapQueries:
         self._stops_of_lane: dict[int, list[int]] = {}  # lane index -> its stop lines
         for k, i in enumerate(vm.stop_lane.tolist()):
             self._stops_of_lane.setdefault(int(i), []).append(k)
+        # the stop lines of lanes that must yield (static: found once, read at every plan)
+        self._yield_stops = np.nonzero(vm.lane_yield[vm.stop_lane])[0].astype(np.int64)
 
     # --- drivable ---------------------------------------------------------------------------
     def points_on_drivable(self, pts: np.ndarray) -> np.ndarray:
@@ -357,7 +359,7 @@ class MapQueries:
     def yield_stop_lines(self) -> np.ndarray:
         """Indices into ``vm.stop_lane`` of the stop lines of lanes that must yield at an
         unsignalised junction (``vm.lane_yield``: the side road of a priority junction)."""
-        return np.nonzero(self.vm.lane_yield[self.vm.stop_lane])[0].astype(np.int64)
+        return self._yield_stops
 
     def crosses_red_stop_line(self, path_xy: np.ndarray, signals: Sequence[SignalLink]) -> np.ndarray:
         """Paths ``(T, 2)`` or ``(N, T, 2)`` [m] -> ``(T,)`` / ``(N, T)`` bool: element ``t`` is True
