@@ -403,3 +403,36 @@ def test_a_red_line_only_a_harder_stop_would_keep_is_no_emergency_brake(monkeypa
     assert plans[0][:, 0].max() >= 9.0  # it crosses
     # a wall of LiDAR returns is an obstacle: that one brakes hard
     assert _tiny_nmp(GuardConfig()).plan(_wall_input(preset, 6.8, 10.0)).emergency
+
+
+def test_offroad_counts_charge_a_box_corner_off_the_drivable_channel_once():
+    """A straight road 3.2 m wide along the ego's x axis (rows of the cpu grid, y in
+    [-1.6, 1.6]): a candidate that keeps to it is free, one whose box (4.5 x 1.8 m) puts a corner
+    over its edge at some waypoint counts one however many waypoints do, and a point beyond the
+    grid is not charged."""
+    from nmp_sumo.planning.guard import drivable_channel, offroad_counts
+    from nmp_sumo.sensors.hdmap.channels import DRIVABLE, NUM_CHANNELS
+
+    g = get_preset("cpu").grid
+    inputs = np.zeros((g.Z * 2 + NUM_CHANNELS, g.H, g.W), np.uint8)
+    cols = np.arange(g.W)
+    y = g.y_max - (cols + 0.5) * g.voxel  # the cells' centres
+    inputs[2 * g.Z + DRIVABLE][:, np.abs(y) < 1.6] = 255
+    drv = drivable_channel(inputs)
+    assert drv.shape == (g.H, g.W) and drv.any()
+    t = np.arange(7)
+    straight = np.stack([5.0 * t, np.zeros(7)], -1)
+    # 0.45 m left at every waypoint: the left corners at y = 1.35 stay on; 0.8 m: 1.7 > 1.6 is off
+    inside = straight + [0.0, 0.45]
+    drift = straight + np.stack([np.zeros(7), np.where(t >= 3, 0.8, 0.0)], -1)
+    away = np.stack([10.0 * t, np.zeros(7)], -1)  # beyond x_max = 48 m from t = 5: not charged
+    xy = np.stack([straight, inside, drift, away])
+    heading = np.zeros(xy.shape[:2])
+    got = offroad_counts(xy, heading, (4.5, 1.8), drv, g, steps=6)
+    assert got.tolist() == [0, 0, 1, 0]
+    # only t = 1..2 looked at: the drift (from t = 3) is not seen
+    assert offroad_counts(xy, heading, (4.5, 1.8), drv, g, steps=2).tolist() == [0, 0, 0, 0]
+    # turned 90 degrees on the road the box is 4.5 m across it: its corners are off
+    assert offroad_counts(straight[None], np.full((1, 7), np.pi / 2), (4.5, 1.8), drv, g, 6).tolist() == [1]
+    with pytest.raises(ValueError, match="offroad_steps"):
+        GuardConfig(offroad_steps=-1)

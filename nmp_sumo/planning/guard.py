@@ -34,6 +34,14 @@ there SUMO's drivers on the main road take it for a vehicle in the junction and 
 while its cost keeps it standing for them (traced on priority_yield seed 0: a deadlock from
 268 s to the limit).  A candidate that enters and keeps going, or stops before the line, is not
 charged; once past the line nothing is.
+And it takes the drivable area (``offroad_steps`` > 0): a candidate that puts the ego box's centre
+or a corner off the drivable channel of the model's own map raster at a waypoint counts one, as
+the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can let a sample
+leave the road while most candidates keep to it (traced on unprotected_left seed 16: past the
+junction 83 % of the candidates stay on the road and hit nothing, and the chosen one turns off
+it, until the ego leaves the net).  A candidate that would otherwise collide still counts one hit
+per waypoint of contact, so a swerve off the road stays cheaper than a crash; when every
+candidate leaves the road, all count the same and the order is the learned cost's.
 
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
 the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
@@ -59,6 +67,7 @@ from nmp_sumo.config import Preset
 from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_corners, world_to_ego
 from nmp_sumo.model.decode import DetectionConfig
 from nmp_sumo.model.sampler import SamplerConfig
+from nmp_sumo.sensors.hdmap.channels import DRIVABLE, NUM_CHANNELS
 from nmp_sumo.sensors.renderer import lidar_for_preset
 
 
@@ -99,6 +108,10 @@ class GuardConfig:
     # line of a lane that must yield at an unsignalised junction counts one hit when its last
     # step is slower than yield_exit_speed [m/s] (0: off): it would stand in the junction
     yield_exit_speed: float = 1.0
+    # the drivable area (module docstring): a candidate whose ego box (centre and four corners) is
+    # off the drivable channel of the model's own map input at any waypoint t = 1..offroad_steps
+    # counts one hit (0: off)
+    offroad_steps: int = 0
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -120,6 +133,8 @@ class GuardConfig:
             raise ValueError(f"emergency_samples: must be an integer >= 1, got {self.emergency_samples!r}")
         if not self.yield_exit_speed >= 0:
             raise ValueError(f"yield_exit_speed: must be >= 0 [m/s] (0: off), got {self.yield_exit_speed}")
+        if not (isinstance(self.offroad_steps, int) and self.offroad_steps >= 0):
+            raise ValueError(f"offroad_steps: must be an integer >= 0 (waypoints; 0: off), got {self.offroad_steps!r}")
         if not self.lidar_min_height >= 0:
             raise ValueError(f"lidar_min_height: must be >= 0 [m], got {self.lidar_min_height}")
         if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
@@ -372,6 +387,53 @@ def _lidar_kernel(xy, heading, steps, hl, hw, ml, mw, p, near, min_move):
     return out
 
 
+def drivable_channel(inputs: np.ndarray) -> np.ndarray:
+    """The ``(H, W)`` drivable channel of a model input ``(Z*T' + M, H, W)`` (sample layout: the
+    map's M channels last, :mod:`nmp_sumo.sensors.renderer`)."""
+    a = np.asarray(inputs)
+    return a[a.shape[0] - NUM_CHANNELS + DRIVABLE]
+
+
+def offroad_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
+                   drivable: np.ndarray, grid, steps: int) -> np.ndarray:
+    """``(N,)`` int, 0 or 1: the candidates ``xy (N, T, 2)``, ``heading (N, T)`` (ego frame)
+    whose ego box of ``ego_size`` (length, width) has its centre or a corner on a cell of
+    ``drivable`` ``(H, W)`` (the map raster's channel, rows/columns per ``grid``) that is 0, at a
+    waypoint ``t = 1..steps``.  A point outside the grid is not charged."""
+    steps = min(int(steps), xy.shape[1] - 1)
+    if steps < 1 or len(xy) == 0:
+        return np.zeros(len(xy), np.int64)
+    d = np.ascontiguousarray(np.asarray(drivable) > 0)
+    return _offroad_kernel(np.ascontiguousarray(xy, np.float64), np.ascontiguousarray(heading, np.float64),
+                           steps, 0.5 * float(ego_size[0]), 0.5 * float(ego_size[1]), d,
+                           float(grid.x_max), float(grid.y_max), float(grid.voxel))
+
+
+@njit(cache=True)
+def _offroad_kernel(xy, heading, steps, hl, hw, drv, x_max, y_max, voxel):
+    n = xy.shape[0]
+    nr, nc = drv.shape
+    out = np.zeros(n, np.int64)
+    for i in range(n):
+        for t in range(1, steps + 1):
+            x, y = xy[i, t, 0], xy[i, t, 1]
+            c, s = np.cos(heading[i, t]), np.sin(heading[i, t])
+            off = False
+            for k in range(5):
+                a = 0.0 if k == 0 else (hl if k <= 2 else -hl)
+                b = 0.0 if k == 0 else (hw if k % 2 == 1 else -hw)
+                px, py = x + a * c - b * s, y + a * s + b * c
+                r = int(np.floor((x_max - px) / voxel))  # geometry.ego_to_pixel
+                q = int(np.floor((y_max - py) / voxel))
+                if 0 <= r < nr and 0 <= q < nc and not drv[r, q]:
+                    off = True
+                    break
+            if off:
+                out[i] = 1
+                break
+    return out
+
+
 def red_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose,
                        queries, signals) -> np.ndarray:
     """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` in the frame of the ego
@@ -542,6 +604,10 @@ class GuardStep:
         if self.guard.queries is not None and cfg.yield_exit_speed > 0:
             hits += yield_line_stops(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
                                      cfg.yield_exit_speed, self.guard.preset.time.plan_dt)
+        if cfg.offroad_steps > 0 and self.inp.inputs is not None:
+            hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
+                                   drivable_channel(self.inp.inputs), self.guard.preset.grid,
+                                   cfg.offroad_steps)
         if not hits.any():
             return None
         return (self.guard.hit_cost * hits).astype(np.float32)
