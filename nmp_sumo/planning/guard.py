@@ -41,7 +41,10 @@ leave the road while most candidates keep to it (traced on unprotected_left seed
 junction 83 % of the candidates stay on the road and hit nothing, and the chosen one turns off
 it, until the ego leaves the net).  A candidate that would otherwise collide still counts one hit
 per waypoint of contact, so a swerve off the road stays cheaper than a crash; when every
-candidate leaves the road, all count the same and the order is the learned cost's.
+candidate leaves the road, all count the same and the order is the learned cost's.  It is off by
+default: on the net exits traced so far it turns a swerve off the road into collisions, or leaves
+the ego standing on the oncoming lanes after the learned cost missed its turn
+(docs/deviations.md).
 
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
 the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
