@@ -410,15 +410,16 @@ def test_offroad_counts_charge_a_box_corner_off_the_drivable_channel_once():
     [-1.6, 1.6]): a candidate that keeps to it is free, one whose box (4.5 x 1.8 m) puts a corner
     over its edge at some waypoint counts one however many waypoints do, and a point beyond the
     grid is not charged."""
-    from nmp_sumo.planning.guard import drivable_channel, offroad_counts
+    from nmp_sumo.planning.guard import offroad_counts
     from nmp_sumo.sensors.hdmap.channels import DRIVABLE, NUM_CHANNELS
+    from nmp_sumo.sensors.renderer import map_channel
 
     g = get_preset("cpu").grid
     inputs = np.zeros((g.Z * 2 + NUM_CHANNELS, g.H, g.W), np.uint8)
     cols = np.arange(g.W)
     y = g.y_max - (cols + 0.5) * g.voxel  # the cells' centres
     inputs[2 * g.Z + DRIVABLE][:, np.abs(y) < 1.6] = 255
-    drv = drivable_channel(inputs)
+    drv = map_channel(inputs, DRIVABLE)
     assert drv.shape == (g.H, g.W) and drv.any()
     t = np.arange(7)
     straight = np.stack([5.0 * t, np.zeros(7)], -1)

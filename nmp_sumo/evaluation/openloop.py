@@ -44,7 +44,8 @@ from nmp_sumo.evaluation import report as rp
 from nmp_sumo.evaluation.detection import DetectionAccumulator, OrientationAccumulator
 from nmp_sumo.model.decode import DetectionConfig, decode_detections
 from nmp_sumo.evaluation.figures import figure4, tags
-from nmp_sumo.sensors.hdmap.channels import NUM_CHANNELS, ROUTE
+from nmp_sumo.sensors.hdmap.channels import ROUTE
+from nmp_sumo.sensors.renderer import map_channel
 from nmp_sumo.evaluation.forecasting import ForecastAccumulator
 from nmp_sumo.dataset.maneuvers import classify_maneuver
 from nmp_sumo.evaluation.maneuvers import ManeuverAccumulator, leaves_route, reaches_junction
@@ -247,9 +248,8 @@ def junction_maneuver(sample: Sample) -> str | None:
 
 
 def route_of(sample: Sample) -> np.ndarray:
-    """The route channel ``(H, W)`` of a sample's map (the last ``NUM_CHANNELS`` input channels)."""
-    x = np.asarray(sample.inputs)
-    return x[x.shape[0] - NUM_CHANNELS + ROUTE]
+    """The route channel ``(H, W)`` of a sample's map (:func:`nmp_sumo.sensors.renderer.map_channel`)."""
+    return map_channel(sample.inputs, ROUTE)
 
 
 def lane_fn_for(sample: Sample) -> LaneFn | None:

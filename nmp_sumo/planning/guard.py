@@ -70,8 +70,8 @@ from nmp_sumo.config import Preset
 from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_corners, world_to_ego
 from nmp_sumo.model.decode import DetectionConfig
 from nmp_sumo.model.sampler import SamplerConfig
-from nmp_sumo.sensors.hdmap.channels import DRIVABLE, NUM_CHANNELS
-from nmp_sumo.sensors.renderer import lidar_for_preset
+from nmp_sumo.sensors.hdmap.channels import DRIVABLE
+from nmp_sumo.sensors.renderer import lidar_for_preset, map_channel
 
 
 @dataclass(frozen=True)
@@ -390,13 +390,6 @@ def _lidar_kernel(xy, heading, steps, hl, hw, ml, mw, p, near, min_move):
     return out
 
 
-def drivable_channel(inputs: np.ndarray) -> np.ndarray:
-    """The ``(H, W)`` drivable channel of a model input ``(Z*T' + M, H, W)`` (sample layout: the
-    map's M channels last, :mod:`nmp_sumo.sensors.renderer`)."""
-    a = np.asarray(inputs)
-    return a[a.shape[0] - NUM_CHANNELS + DRIVABLE]
-
-
 def offroad_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
                    drivable: np.ndarray, grid, steps: int) -> np.ndarray:
     """``(N,)`` int, 0 or 1: the candidates ``xy (N, T, 2)``, ``heading (N, T)`` (ego frame)
@@ -609,7 +602,7 @@ class GuardStep:
                                      cfg.yield_exit_speed, self.guard.preset.time.plan_dt)
         if cfg.offroad_steps > 0 and self.inp.inputs is not None:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
-                                   drivable_channel(self.inp.inputs), self.guard.preset.grid,
+                                   map_channel(self.inp.inputs, DRIVABLE), self.guard.preset.grid,
                                    cfg.offroad_steps)
         if not hits.any():
             return None

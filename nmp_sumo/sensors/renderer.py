@@ -29,6 +29,13 @@ from nmp_sumo.sim.state import WorldState
 MAP_CHANNELS = NUM_CHANNELS
 
 
+def map_channel(inputs: np.ndarray, index: int) -> np.ndarray:
+    """The ``(H, W)`` map channel ``index`` (:mod:`nmp_sumo.sensors.hdmap.channels`) of a model
+    input ``(Z*T' + M, H, W)``: the map's M channels are the last ones."""
+    a = np.asarray(inputs)
+    return a[a.shape[0] - MAP_CHANNELS + index]
+
+
 def lidar_for_preset(preset: Preset) -> LidarConfig:
     """The sensor each preset is rendered with.
 
