@@ -73,8 +73,12 @@ def test_blocked_ego_ends_the_episode(straight_net):
 
 def test_a_leader_stuck_for_good_is_no_reason_to_wait(straight_net):
     """Two cars stand for good across both lanes 40 m ahead of the SUMO-driven ego, which queues
-    behind one of them: a leader while it has stood less than ``stuck_after``, an obstacle after."""
+    behind one of them. They creep a few centimetres every 2.8 s, as a SUMO driver stuck at its
+    lane's end does, so SUMO's waiting time never reaches ``stuck_after`` = 3 s: a leader while
+    it has been watched for less than ``stuck_after``, an obstacle after, because it drives less
+    than ``stuck_distance`` in that time."""
     held = ("stuck0", "stuck1")
+    creeps = []
 
     def block(session, st):
         if held[0] not in {str(v) for v in st.actors.ids}:
@@ -84,15 +88,19 @@ def test_a_leader_stuck_for_good_is_no_reason_to_wait(straight_net):
             edge = st.ego.lane.rsplit("_", 1)[0]
             for k, vid in enumerate(held):
                 session.add_vehicle(vid, [edge], depart_lane=str(k), depart_pos=f"{pos:.1f}")
+            return
+        creep = int(round(session.time * 10)) % 28 == 0
+        creeps.append(creep)
         for vid in held:
-            session.set_actor_speed(vid, 0.0)
+            session.set_actor_speed(vid, 0.5 if creep else 0.0)
 
     base = spec_for_net(straight_net, None, seed=5, duration=5.0, warmup=5.0)
     stuck = run_episode(with_route_limits(base, TimeLimits(blocked_after=2.0, stuck_after=3.0)), 5,
                         controller=block, steps=400)
     assert stuck.status == "ok", stuck.reason
     assert stuck.end_reason == BLOCKED and not stuck.ego_arrived
-    # a leader that has stood 3 s no longer excuses the ego; 2 s more of standing end it
+    assert sum(creeps) >= 2  # it crept more than once before the end
+    # the same cars within the default 180 s are a queue's leaders: the ego is not blocked
     waited = run_episode(with_route_limits(base, TimeLimits(blocked_after=2.0)), 5,
                          controller=block, steps=400)
     assert waited.status == "ok", waited.reason
@@ -132,7 +140,11 @@ def test_wait_reason_excuses_a_red_a_leader_and_cross_traffic_and_nothing_else()
     parked = lambda vid: vid == "v1"  # noqa: E731
     assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), None, lim, parked) == ""
     assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0), (12.0, -0.2, 0.0, 0.0)]), None, lim, parked) == "leader"
-    assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), ("A1", 13, 30.0, "r"), lim, parked) == "signal"
+    # nor does a red or cross traffic beyond it: the ego cannot go on at green either (a car
+    # stuck for good at the stop line would otherwise excuse it at every red)
+    assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0)]), ("A1", 13, 30.0, "r"), lim, parked) == ""
+    assert wait_reason(_state([(7.0, 0.3, 0.0, 0.0), (20.0, 10.0, -np.pi / 2, 12.0)]), None, lim,
+                       parked, to_junction=10.0) == ""
     # oncoming traffic excuses standing near the junction (a gap for a left turn), not on an open
     # road 80 m before it (behind a parked car, with the other direction passing)
     oncoming = _state([(20.0, 3.2, np.pi, 12.0)])

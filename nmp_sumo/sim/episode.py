@@ -182,39 +182,71 @@ def route_time_limit(session: Session, route: tuple[str, ...] | list[str],
 def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
                 limits: TimeLimits, obstacle: Callable[[str], bool] | None = None,
                 to_junction: float | None = None) -> str:
-    """Why a standing ego may be waiting: ``'signal'`` (its next signal within
-    ``limits.signal_range`` is not green), ``'leader'`` (a vehicle's box centre lies within
+    """Why a standing ego may be waiting: ``'leader'`` (a vehicle's box centre lies within
     ``limits.leader_gap`` ahead of the ego's and ``limits.path_half_width`` of its heading line,
     unless ``obstacle(id)`` says it is an obstacle to pass, not traffic to queue behind (the loop
-    passes :meth:`Session.is_obstacle`: a parked or broken-down car at a stop of its own, or a car
-    stuck for good)),
+    passes :class:`StuckWatch`: a parked or broken-down car at a stop of its own, or a car stuck
+    for good)), ``'signal'`` (its next signal within ``limits.signal_range`` is not green),
     ``'cross_traffic'`` (a vehicle within ``limits.cross_range`` moves at ``limits.cross_speed``
     or more across or against the ego's heading: ``limits.cross_angle`` or more off it; only while
     the ego is within ``limits.cross_range`` of the end of its lane, ``to_junction`` [m], when
     that is given: oncoming traffic on an open two-way road is no gap to wait for), or ``''`` (no
-    reason: standing counts towards blocked)."""
+    reason: standing counts towards blocked).  An obstacle in the ego's path leaves it no reason
+    at all: a red light or a gap in the cross traffic ahead of a car stuck for good is nothing the
+    ego waits for, as it cannot go on at green either."""
     ego = st.ego
     if ego is None:
         return ""
+    a = st.actors
+    if len(a) > 1:
+        others = np.arange(len(a)) != st.ego_index
+        dx, dy = np.asarray(a.x, float) - ego.x, np.asarray(a.y, float) - ego.y
+        c, s = math.cos(ego.heading), math.sin(ego.heading)
+        ahead, side = c * dx + s * dy, -s * dx + c * dy
+        lead = np.flatnonzero(others & (ahead > 0) & (ahead < limits.leader_gap)
+                              & (np.abs(side) < limits.path_half_width))
+        blocked = [obstacle is not None and obstacle(str(a.ids[i])) for i in lead]
+        if not all(blocked):
+            return "leader"
+        if blocked:
+            return ""
     if next_signal is not None and next_signal[3] not in "gG" and next_signal[2] < limits.signal_range:
         return "signal"
-    a = st.actors
     if len(a) <= 1:
         return ""
-    others = np.arange(len(a)) != st.ego_index
-    dx, dy = np.asarray(a.x, float) - ego.x, np.asarray(a.y, float) - ego.y
-    c, s = math.cos(ego.heading), math.sin(ego.heading)
-    ahead, side = c * dx + s * dy, -s * dx + c * dy
-    lead = np.flatnonzero(others & (ahead > 0) & (ahead < limits.leader_gap)
-                          & (np.abs(side) < limits.path_half_width))
-    if any(obstacle is None or not obstacle(str(a.ids[i])) for i in lead):
-        return "leader"
     off = np.abs((np.asarray(a.heading, float) - ego.heading + np.pi) % (2 * np.pi) - np.pi)
     moving_across = (np.asarray(a.speed, float) >= limits.cross_speed) & (off >= limits.cross_angle)
     near_junction = to_junction is None or to_junction <= limits.cross_range
     if near_junction and np.any(others & moving_across & (np.hypot(dx, dy) < limits.cross_range)):
         return "cross_traffic"
     return ""
+
+
+class StuckWatch:
+    """Which vehicles ahead of a standing ego are obstacles to pass rather than traffic to queue
+    behind: one at a stop of its own (a parked or broken-down car), or one stuck for good, which
+    has driven less than ``limits.stuck_distance`` [m] in the ``limits.stuck_after`` [s] since it
+    was first asked about (its odometer, so a car that creeps to its lane's end, as a SUMO driver
+    that cannot make the lane change its route needs does, is stuck all the same; SUMO's waiting
+    time restarts at every creep).  Call it with a vehicle's id; it reads the session's clock."""
+
+    def __init__(self, session: Session, limits: TimeLimits):
+        self.session, self.limits = session, limits
+        self._anchor: dict[str, tuple[float, float]] = {}  # id -> (time [s], odometer [m])
+
+    def __call__(self, vid: str) -> bool:
+        sess = self.session
+        if sess.is_stopped(vid):
+            return True
+        odo = sess.odometer(vid)
+        if odo is None:
+            return False
+        t = sess.time
+        t0, odo0 = self._anchor.setdefault(vid, (t, odo))
+        if odo - odo0 >= self.limits.stuck_distance:
+            self._anchor[vid] = (t, odo)
+            return False
+        return t - t0 + 1e-9 >= self.limits.stuck_after
 
 
 def _to_lane_end(session: Session, st: WorldState) -> float | None:
@@ -311,9 +343,8 @@ def run_episode(spec: EpisodeSpec, seed: int, log_path: Path | None = None, ego_
         stopped_at = None
         hard = HardStager(spec.hard) if spec.hard is not None else None
         standing = 0.0  # [s] the ego has stood without a reason to wait (route rule)
-        if limits is not None:  # a parked car or one stuck for good is passed, not queued behind
-            def obstacle(vid: str) -> bool:
-                return session.is_obstacle(vid, limits.stuck_after)
+        # a parked car or one stuck for good is passed, not queued behind
+        obstacle = StuckWatch(session, limits) if limits is not None else None
         res.end_reason = "time_limit"
         for _ in range(n_steps):
             st = session.step()

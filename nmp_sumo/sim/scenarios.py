@@ -74,17 +74,20 @@ class TimeLimits:
     A blocked ego, as CARLA's ``AgentBlockedTest`` (below 0.1 m/s for 60 s in leaderboard 2.0),
     ends the episode: the ego has stood (speed < ``blocked_speed``) for ``blocked_after`` [s]
     in a row without a reason to wait.  A reason to wait (:func:`nmp_sumo.sim.episode.wait_reason`)
-    restarts the count: its next signal within ``signal_range`` shows anything but green, a
-    vehicle stands within ``leader_gap`` ahead of it in its path (one parked at a SUMO stop of its
-    own, a blocker or a broken-down car, does not count: it is to be passed; nor does one that has
-    itself stood for ``stuck_after`` [s], longer than a red of the bundled signal programmes
-    (cycles of 80-90 s) and than the longest minor-road time loss measured at priority_junction
-    (150 s, sumo_nets/README.md): a car stuck for good, as a SUMO driver that cannot make the
-    lane change its route needs stands at its lane's end, is an obstacle too), or, within
-    ``cross_range`` of the end of its lane, a vehicle moving across or against its heading is
-    within ``cross_range`` (it yields for a gap).  So a correct wait at a red light, in a queue or
-    for a gap never counts as blocked; an ego that stands on an empty road, in front of nobody, or
-    behind a parked car, does.
+    restarts the count: a vehicle stands within ``leader_gap`` ahead of it in its path, its next
+    signal within ``signal_range`` shows anything but green, or, within ``cross_range`` of the end
+    of its lane, a vehicle moving across or against its heading is within ``cross_range`` (it
+    yields for a gap).  A vehicle ahead that is an obstacle to pass, not traffic to queue behind,
+    leaves the ego no reason at all, whatever the light shows: one parked at a SUMO stop of its
+    own (a blocker or a broken-down car), or one stuck for good, which has driven less than
+    ``stuck_distance`` in ``stuck_after`` [s] (:class:`nmp_sumo.sim.episode.StuckWatch`; longer
+    than a red of the bundled signal programmes, cycles of 80-90 s, and than the longest
+    minor-road time loss measured at priority_junction, 150 s, sumo_nets/README.md; shorter than
+    a car and its gap, so a queue that moves up one place is not stuck).  A SUMO driver that
+    cannot make the lane change its route needs creeps to its lane's end and stands there: it is
+    stuck.  So a correct wait at a red light, in a queue or for a gap never counts as blocked; an
+    ego that stands on an empty road, in front of nobody, behind a parked car, or behind a car
+    stuck for good at a signal, does.
     """
 
     min_avg_speed: float = 2.5  # [m/s]
@@ -92,7 +95,8 @@ class TimeLimits:
     priority_wait: float = 10.0  # [s] per unsignalised priority junction on the route
     blocked_after: float = 60.0  # [s] standing without a reason to wait
     blocked_speed: float = 0.1  # [m/s] below this the ego stands
-    stuck_after: float = 180.0  # [s] a leader that has itself stood this long is stuck, not queued
+    stuck_after: float = 180.0  # [s] a leader that drives less than stuck_distance in this long is stuck
+    stuck_distance: float = 5.0  # [m]
     signal_range: float = 80.0  # [m] a non-green next signal this close is a reason to wait
     leader_gap: float = 15.0  # [m] box centre to box centre: a vehicle this close ahead is a leader
     path_half_width: float = 2.0  # [m] lateral half-width of the path ahead for a leader
@@ -101,7 +105,8 @@ class TimeLimits:
     cross_angle: float = 0.52  # [rad] heading difference from which a vehicle crosses (30 deg)
 
     def __post_init__(self) -> None:
-        for name in ("min_avg_speed", "blocked_after", "blocked_speed", "stuck_after", "signal_range",
+        for name in ("min_avg_speed", "blocked_after", "blocked_speed", "stuck_after", "stuck_distance",
+                     "signal_range",
                      "leader_gap", "path_half_width", "cross_range", "cross_speed", "cross_angle"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: must be > 0, got {getattr(self, name)}")

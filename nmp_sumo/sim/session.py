@@ -391,14 +391,10 @@ class Session:
         """The vehicle stands at a stop of its own, not in traffic (:func:`staging.is_stopped`)."""
         return staging.is_stopped(libsumo, vid)
 
-    def standing_time(self, vid: str) -> float:
-        """[s] the vehicle has stood without a break (:func:`staging.standing_time`)."""
-        return staging.standing_time(libsumo, vid)
-
-    def is_obstacle(self, vid: str, stuck_after: float) -> bool:
-        """The vehicle is to be passed, not queued behind: it stands at a stop of its own, or it has
-        stood for ``stuck_after`` [s] or more (stuck for good)."""
-        return self.is_stopped(vid) or self.standing_time(vid) >= stuck_after
+    def odometer(self, vid: str) -> float | None:
+        """[m] the distance the vehicle has driven since its insertion; None once SUMO no longer
+        has it (:func:`staging.odometer`)."""
+        return staging.odometer(libsumo, vid)
 
     def stop_vehicle(self, vid: str, edge: str, pos: float, lane_index: int, duration: float,
                      parking: bool = False) -> None:

@@ -102,13 +102,13 @@ def is_stopped(sumo: ModuleType, vid: str) -> bool:
         return False
 
 
-def standing_time(sumo: ModuleType, vid: str) -> float:
-    """[s] a SUMO vehicle has stood without a break (SUMO's waiting time: speed below 0.1 m/s, a
-    stop of its own not counted); 0 for a vehicle SUMO no longer has."""
+def odometer(sumo: ModuleType, vid: str) -> float | None:
+    """[m] the distance a SUMO vehicle has driven since its insertion (``vehicle.getDistance``);
+    None for a vehicle SUMO no longer has."""
     try:
-        return float(sumo.vehicle.getWaitingTime(vid))
+        return float(sumo.vehicle.getDistance(vid))
     except Exception:
-        return 0.0
+        return None
 
 
 def lane_position(sumo: ModuleType, vid: str) -> float:
