@@ -198,22 +198,18 @@ def wait_reason(st: WorldState, next_signal: tuple[str, int, float, str] | None,
     if ego is None:
         return ""
     a = st.actors
-    if len(a) > 1:
-        others = np.arange(len(a)) != st.ego_index
-        dx, dy = np.asarray(a.x, float) - ego.x, np.asarray(a.y, float) - ego.y
-        c, s = math.cos(ego.heading), math.sin(ego.heading)
-        ahead, side = c * dx + s * dy, -s * dx + c * dy
-        lead = np.flatnonzero(others & (ahead > 0) & (ahead < limits.leader_gap)
-                              & (np.abs(side) < limits.path_half_width))
-        blocked = [obstacle is not None and obstacle(str(a.ids[i])) for i in lead]
-        if not all(blocked):
-            return "leader"
-        if blocked:
-            return ""
+    others = np.arange(len(a)) != st.ego_index
+    dx, dy = np.asarray(a.x, float) - ego.x, np.asarray(a.y, float) - ego.y
+    c, s = math.cos(ego.heading), math.sin(ego.heading)
+    ahead, side = c * dx + s * dy, -s * dx + c * dy
+    lead = np.flatnonzero(others & (ahead > 0) & (ahead < limits.leader_gap)
+                          & (np.abs(side) < limits.path_half_width))
+    if any(obstacle is None or not obstacle(str(a.ids[i])) for i in lead):
+        return "leader"
+    if len(lead):  # every vehicle ahead in its path is an obstacle to pass
+        return ""
     if next_signal is not None and next_signal[3] not in "gG" and next_signal[2] < limits.signal_range:
         return "signal"
-    if len(a) <= 1:
-        return ""
     off = np.abs((np.asarray(a.heading, float) - ego.heading + np.pi) % (2 * np.pi) - np.pi)
     moving_across = (np.asarray(a.speed, float) >= limits.cross_speed) & (off >= limits.cross_angle)
     near_junction = to_junction is None or to_junction <= limits.cross_range

@@ -106,8 +106,8 @@ class TimeLimits:
 
     def __post_init__(self) -> None:
         for name in ("min_avg_speed", "blocked_after", "blocked_speed", "stuck_after", "stuck_distance",
-                     "signal_range",
-                     "leader_gap", "path_half_width", "cross_range", "cross_speed", "cross_angle"):
+                     "signal_range", "leader_gap", "path_half_width", "cross_range", "cross_speed",
+                     "cross_angle"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: must be > 0, got {getattr(self, name)}")
         for name in ("startup", "priority_wait"):
