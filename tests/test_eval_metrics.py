@@ -272,6 +272,27 @@ def test_orientation_takes_each_vehicle_once_by_score_and_skips_vehicles_without
     assert res[0]["median_error"] == pytest.approx(10.0)
 
 
+def test_vehicles_ahead_are_banded_by_distance_in_the_ego_corridor():
+    from nmp_sumo.evaluation.detection import OrientationAccumulator
+
+    acc = OrientationAccumulator(score_threshold=0.3)
+    # ahead in the corridor: 5 m (found), 15 m (found only below the threshold), 15 m 2 m to the
+    # side (found 1.5 m off), 25 m (missed); 12 m ahead 4 m to the side and 10 m behind: elsewhere
+    # (the first found, the second not); a car without a LiDAR point is not counted
+    gt = np.array([[5, 0.5], [15, -1], [15, 2], [25, 0], [12, 4], [-10, 0], [8, 0]], np.float64)
+    boxes = np.zeros((len(gt), 1, 5))
+    boxes[:, 0, :2], boxes[:, 0, 2:4] = gt, (4.5, 1.8)
+    dets = np.array([[5, 0.5, 4.5, 1.8, 0], [15, -1, 4.5, 1.8, 0], [16.5, 2, 4.5, 1.8, 0],
+                     [12, 4, 4.5, 1.8, 0]], np.float64)
+    acc.add(dets, np.array([0.9, 0.2, 0.6, 0.5]), boxes, np.ones((len(gt), 1), bool),
+            np.array([50, 50, 50, 20, 20, 5, 0]))
+    res = acc.ahead_result()
+    assert [(b["lo"], b["hi"], b["vehicles"]) for b in res] == [
+        (0.0, 10.0, 1), (10.0, 20.0, 2), (20.0, 30.0, 1), (None, None, 2)]
+    assert [b["matched"] for b in res] == [1.0, 0.5, 0.0, 0.5]
+    assert OrientationAccumulator().ahead_result()[0] == {"lo": 0.0, "hi": 10.0, "vehicles": 0, "matched": None}
+
+
 def test_compiled_nms_equals_greedy_nms_over_the_rotated_iou_matrix():
     """nms (compiled polygon clipping) keeps exactly what the greedy loop over iou_matrix keeps."""
     from nmp_sumo.model.anchors import iou_matrix

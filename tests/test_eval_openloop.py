@@ -60,6 +60,13 @@ def test_eval_writes_every_table_and_figures(ckpts, tmp_path):
     assert head.startswith("method,matched % 0-5 deg,median error 0-5 deg") and "paper" not in head
     bins = res["methods"]["NMP full"]["orientation"]
     assert [b["lo"] for b in bins] == [0.0, 5.0, 15.0, 35.0, 60.0]
+    # the vehicles ahead: three bands in the ego's corridor and the rest, every vehicle once
+    ahead = md.split("### Detection of the vehicles ahead")[1].split("###")[0]
+    assert "| NMP full |" in ahead and "paper:" not in ahead
+    assert (rep / "vehicles_ahead.csv").read_text().startswith("method,n 0-10 m,matched % 0-10 m")
+    bands = res["methods"]["NMP full"]["vehicles_ahead"]
+    assert [b["lo"] for b in bands] == [0.0, 10.0, 20.0, None]
+    assert sum(b["vehicles"] for b in bands) == sum(b["vehicles"] for b in bins)
 
 
 def test_empty_split_gives_marked_empty_rows(ckpts, tmp_path):

@@ -19,6 +19,13 @@ the table gives the share of vehicles matched and the median orientation error o
 ones, the smallest angle between the two boxes' headings, with period 180 deg (a box turned by
 half a turn is the same footprint).  An IoU-matched metric cannot show a detector that puts
 every box parallel to the ego: a box 20 deg off rarely reaches IoU 0.5 with its vehicle.
+
+The vehicles ahead (not in the paper): the same matches, by where the vehicle is.  A vehicle
+whose centre lies in the ego's corridor (``|y| <= AHEAD_HALF_WIDTH`` = 2.5 m, half a lane either
+side of the ego's axis) and ``AHEAD_BANDS`` metres ahead is one a planner must see to brake for;
+per band the share matched, and the same share over every other vehicle.  mAP pools them with
+the parked and distant vehicles, and a collision guard that plans on the detections (the
+``nmp`` planner's) sees only those above its threshold.
 """
 
 from __future__ import annotations
@@ -31,6 +38,8 @@ from nmp_sumo.model.anchors import iou_matrix
 
 MAP_IOUS = (0.5, 0.6, 0.7, 0.8, 0.9)  # Table 4's thresholds
 ORIENTATION_BINS = (0.0, 5.0, 15.0, 35.0, 60.0, 90.0)  # [deg] of the vehicle's heading vs the ego
+AHEAD_BANDS = (0.0, 10.0, 20.0, 30.0)  # [m] ahead of the ego's centre
+AHEAD_HALF_WIDTH = 2.5  # [m] either side of the ego's axis
 
 
 @dataclass
@@ -131,6 +140,7 @@ class OrientationAccumulator:
     bins: tuple[float, ...] = ORIENTATION_BINS
     _rel: list = field(default_factory=list)  # folded headings of the counted vehicles [deg]
     _err: list = field(default_factory=list)  # their orientation errors [deg], NaN when missed
+    _xy: list = field(default_factory=list)  # their centres (K, 2) in the ego frame [m]
 
     def add(self, det_boxes: np.ndarray, det_scores: np.ndarray, gt_boxes: np.ndarray,
             gt_valid: np.ndarray, gt_points: np.ndarray) -> int:
@@ -155,7 +165,26 @@ class OrientationAccumulator:
                     err[j] = folded_heading_deg(db[i, 4] - gb[j, 4])
         self._rel.append(folded_heading_deg(gb[:, 4]))
         self._err.append(err)
+        self._xy.append(gb[:, :2])
         return int(np.isfinite(err).sum())
+
+    def ahead_result(self, bands: tuple[float, ...] = AHEAD_BANDS,
+                     half_width: float = AHEAD_HALF_WIDTH) -> list[dict]:
+        """The vehicles ahead (module doc): per band ``{"lo", "hi", "vehicles", "matched" (share
+        or None)}``, then ``{"lo": None, "hi": None, ...}`` for every other vehicle."""
+        xy = np.concatenate(self._xy) if self._xy else np.zeros((0, 2))
+        hit = np.isfinite(np.concatenate(self._err)) if self._err else np.zeros(0, bool)
+        corridor = np.abs(xy[:, 1]) <= half_width
+        rest = np.ones(len(xy), bool)
+        out = []
+        for lo, hi in zip(bands[:-1], bands[1:]):
+            m = corridor & (xy[:, 0] > lo) & (xy[:, 0] <= hi)
+            rest &= ~m
+            out.append({"lo": lo, "hi": hi, "vehicles": int(m.sum()),
+                        "matched": float(hit[m].mean()) if m.any() else None})
+        out.append({"lo": None, "hi": None, "vehicles": int(rest.sum()),
+                    "matched": float(hit[rest].mean()) if rest.any() else None})
+        return out
 
     def result(self) -> list[dict]:
         """Per bin: ``{"lo", "hi", "vehicles", "matched" (share or None), "median_error" [deg]

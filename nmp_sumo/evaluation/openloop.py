@@ -398,7 +398,7 @@ def _vals(d: dict, times) -> list:
 
 def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]]:
     t3, t4, t1, t2 = rp.planning_table(), rp.detection_table(), rp.forecast_table(), rp.ablation_table()
-    to, tm = rp.orientation_table(), rp.maneuver_table()
+    to, tm, ta = rp.orientation_table(), rp.maneuver_table(), rp.ahead_table()
     order = {"ego-motion": 0, "il": 1, "acc": 2, "manual": 3, "nmp": 4}
     for m in sorted(methods, key=lambda m: order[m.kind]):
         pr = m.planning.result() if m.plans else None
@@ -423,11 +423,13 @@ def build_tables(methods: list[Method], plan_times) -> list[tuple[str, rp.Table]
             to.add(m.name, None, [v for b in m.orientation.result()
                                   for v in ((None if b["matched"] is None else 100 * b["matched"]),
                                             b["median_error"])])
+            ta.add(m.name, None, [v for b in m.orientation.ahead_result()
+                                  for v in (b["vehicles"], None if b["matched"] is None else 100 * b["matched"])])
         t2.add(f"{m.ablation}: {m.name}", m.ablation,
                [ap.get(0.5), ap.get(0.7)] + (_vals(fr["l2"], (1.0, 2.0, 3.0)) if fr else [None] * 3)
                + (row[4:5] + row[6:7] + row[8:9] + row[9:12] if pr is not None else [None] * 6))
     return [("table3_planning", t3), ("table4_detection", t4), ("table1_forecasting", t1),
-            ("table2_ablation", t2), ("orientation", to), ("junction_maneuvers", tm)]
+            ("table2_ablation", t2), ("orientation", to), ("vehicles_ahead", ta), ("junction_maneuvers", tm)]
 
 
 def write_report(out: Path, methods: list[Method], res: dict, plan_times, header: str) -> Path:
@@ -478,6 +480,7 @@ def write_report(out: Path, methods: list[Method], res: dict, plan_times, header
             "forecast": ({k: {str(t): v for t, v in d.items()}
                           for k, d in m.forecast.result(plan_times).items()} if m.perceives else None),
             "orientation": m.orientation.result() if m.orientation is not None else None,
+            "vehicles_ahead": m.orientation.ahead_result() if m.orientation is not None else None,
             "failed_plans": m.failures,
             "det_threshold": m.cfg.det_threshold if m.cfg is not None else None,
             "operating_point": op_of.get(id(m))}

@@ -13,7 +13,7 @@ import csv
 import io
 from dataclasses import dataclass, field
 
-from nmp_sumo.evaluation.detection import ORIENTATION_BINS
+from nmp_sumo.evaluation.detection import AHEAD_BANDS, AHEAD_HALF_WIDTH, ORIENTATION_BINS
 
 EMPTY = "—"
 
@@ -53,6 +53,8 @@ FORECAST_COLUMNS = [f"{k} {t}s (m)" for k in ("L2 along", "L2 across", "L1", "L2
                     for t in ("0", "1", "2", "3")]
 ORIENTATION_COLUMNS = [c for lo, hi in zip(ORIENTATION_BINS[:-1], ORIENTATION_BINS[1:])
                        for c in (f"matched % {lo:g}-{hi:g} deg", f"median error {lo:g}-{hi:g} deg")]
+AHEAD_COLUMNS = [c for lo, hi in zip(AHEAD_BANDS[:-1], AHEAD_BANDS[1:])
+                 for c in (f"n {lo:g}-{hi:g} m", f"matched % {lo:g}-{hi:g} m")] + ["n elsewhere", "matched % elsewhere"]
 ABLATION_COLUMNS = ["mAP@0.5", "mAP@0.7"] + [f"Prediction L2 {t}s (m)" for t in (1, 2, 3)] + \
     [f"Collision {t}s (%)" for t in (1, 2, 3)] + [f"Traffic violation {t}s (%)" for t in (1, 2, 3)]
 
@@ -127,6 +129,14 @@ def orientation_table() -> Table:
                  {}, [1] * len(ORIENTATION_COLUMNS),
                  note="A detector that puts every box parallel (or square) to the ego shows here as a "
                       "median error that grows with the bin; mAP at IoU >= 0.5 hides it.")
+
+
+def ahead_table() -> Table:
+    return Table(f"Detection of the vehicles ahead (not in the paper): vehicles within {AHEAD_HALF_WIDTH:g} m "
+                 "of the ego's axis, by distance ahead, and every other vehicle; the share matched within "
+                 "2 m at the checkpoint's det_threshold", AHEAD_COLUMNS, {}, [0, 1] * (len(AHEAD_COLUMNS) // 2),
+                 note="The vehicles a planner brakes for; the nmp planner's collision guard sees only the "
+                      "detections above det_threshold (nmp_sumo.evaluation.detection).")
 
 
 MANEUVER_COLUMNS = [f"{k} {c}" for k in ("left", "right", "straight") for c in ("n", "L2 3s", "off route %")]
