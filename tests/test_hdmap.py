@@ -212,6 +212,32 @@ def test_route_channel_follows_the_junction_lane(nets):
     assert np.array_equal(r[ch.ROUTE], r2[ch.ROUTE])
 
 
+def test_route_leaves_out_the_turn_bay_that_leaves_it():
+    """On the arterial, each junction's approach ends in a three-lane bay whose left lane only
+    turns left: a route straight on is its two other lanes, a route turning left that lane alone."""
+    vm = load_vector_map(ROOT / "sumo_nets" / "arterial" / "arterial.net.xml")
+    q = MapQueries(vm)
+    straight = q.route_lanes(["EJ5", "EJ5.bay", "J5J4"])
+    assert {"EJ5_0", "EJ5_1", "EJ5.bay_0", "EJ5.bay_1", "J5J4_0", "J5J4_1"} <= set(straight)
+    assert "EJ5.bay_2" not in straight
+    left = q.route_lanes(["EJ5.bay", "J5S5"])
+    assert [k for k in left if k.startswith("EJ5.bay_")] == ["EJ5.bay_2"]
+    # the last edge keeps every lane; a route that does not connect keeps every lane too
+    assert {"J5J4_0", "J5J4_1"} <= set(q.route_lanes(["EJ5.bay", "J5J4"]))
+    assert {"EJ5.bay_0", "EJ5.bay_1", "EJ5.bay_2"} <= set(q.route_lanes(["EJ5.bay", "J4J3"]))
+    # the raster: the bay's middle is lit on the straight route, dark on the left one
+    grid = _grid(30.0, 30.0)
+    ras = MapRasterizer(vm, grid)
+    mid = vm.lane_polyline(vm.lane_lookup["EJ5.bay_2"])
+    p = mid[len(mid) // 2]
+
+    def lit(route) -> int:
+        r = ras.render(p, 0.0, route_edges=route)
+        return int(r[ch.ROUTE, int(grid.x_max / grid.voxel), int(grid.y_max / grid.voxel)])
+    assert lit(["EJ5", "EJ5.bay", "J5J4"]) == 0
+    assert lit(["EJ5", "EJ5.bay", "J5S5"]) == 255
+
+
 def test_viz_colours(nets):
     vm = load_vector_map(nets["twoway"])
     r = MapRasterizer(vm, _grid(20.0, 10.0)).render((50.0, 0.0), 0.0)

@@ -47,7 +47,8 @@ CHANNELS: tuple[Channel, ...] = (
     Channel(TL_GREEN, "tl_green", False,
             "last metres of lanes whose link is green (G protected, g permissive, s right-on-red)"),
     Channel(ROUTE, "route", False,
-            "lanes of the ego's route ahead, through the junction lanes that connect them"),
+            "lanes of the ego's route ahead from which it goes on (not a turn bay that leaves it), "
+            "through the junction lanes that connect them"),
     Channel(SPEED_LIMIT, "speed_limit", True,
             "lane speed limit, 0..255 = 0..speed_norm [m/s] (not binary)"),
 )

@@ -23,8 +23,12 @@ RED_STATES = frozenset("ru")
 
 
 def route_lane_indices(vm: VectorMap, route_edges: Sequence[str]) -> list[int]:
-    """Lane indices of a route: every drivable lane of each edge, plus the junction (internal)
-    lanes that connect consecutive edges, in route order.  ``ValueError`` names an unknown edge."""
+    """Lane indices of a route, in route order: the drivable lanes of each edge from which the
+    route goes on (a connection to the next edge; every lane of the last edge), plus the junction
+    (internal) lanes of those connections.  A turn lane that leaves the route -- the left-turn
+    bay beside the lanes that go straight on -- is not the route's: a car in it cannot follow
+    the route through the junction.  An edge none of whose lanes connects to the next (a route
+    SUMO would not drive) keeps all of them.  ``ValueError`` names an unknown edge."""
     out: list[int] = []
     seen: set[int] = set()
 
@@ -39,11 +43,14 @@ def route_lane_indices(vm: VectorMap, route_edges: Sequence[str]) -> list[int]:
             raise ValueError(f"route_edges: unknown edge {e!r} in {vm.net_path}")
         lanes_of.append([i for i in vm.edge_lanes[e] if vm.lane_drivable[i]])
     for k, lanes in enumerate(lanes_of):
-        for i in lanes:
-            add(i)
         if k + 1 == len(lanes_of):
+            for i in lanes:
+                add(i)
             break
         target = set(lanes_of[k + 1])
+        going_on = [i for i in lanes if any(int(vm.link_to[c]) in target for c in vm.links_from.get(i, ()))]
+        for i in going_on or lanes:
+            add(i)
         frontier = [int(vm.link_via[c]) for i in lanes for c in vm.links_from.get(i, ())
                     if int(vm.link_to[c]) in target and vm.link_via[c] >= 0]
         while frontier:
