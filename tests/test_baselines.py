@@ -180,7 +180,8 @@ def test_manual_planner_obstacles_are_the_full_decodes_detections_above_its_thre
     full = decode_detections(pl.model.eval()(x), TINY.grid)[0]
     k = len(full.scores) // 2  # a threshold between two detections' scores, half-way down
     thr = float(full.scores[k] + full.scores[k - 1]) / 2
-    pl = type(pl)(pl.model, pl.preset, pl.cfg, 200, 0, ManualCostConfig(score_threshold=thr))
+    # fp32 as the full decode above (on a CPU with bf16 units "auto" would be bf16)
+    pl = type(pl)(pl.model, pl.preset, pl.cfg, 200, 0, ManualCostConfig(score_threshold=thr), precision="fp32")
     want = full.scores >= thr
     assert 0 < want.sum() < len(full.scores)  # some above, some below (the test means something)
     got = pl.obstacles(x)
