@@ -81,7 +81,10 @@ def test_resume_reproduces_the_uninterrupted_run(tmp_path):
 def test_ddp_two_processes_match_one(tmp_path):
     args = ["--data", "synthetic:8", "--preset", "tiny", "--steps", "4", "--set", "batch_size=4",
             "--set", "val_every=0", "--set", "progress=false", "--set", "tensorboard=false",
-            "--set", "loss.num_negatives=32", "--set", "ckpt_every=0"]
+            "--set", "loss.num_negatives=32", "--set", "ckpt_every=0",
+            # fp32: on a CPU with bf16 units "auto" trains in bf16, whose rounding differs between
+            # a batch of 4 and two of 2 by more than the 1e-4 this test holds DDP to
+            "--set", "precision=fp32"]
     env = dict(os.environ, OMP_NUM_THREADS="1", PYTHONPATH=str(ROOT))
     torchrun = Path(sys.executable).parent / "torchrun"
     subprocess.run([str(torchrun), "--nproc_per_node", "2", "--master_port", str(29500 + os.getpid() % 1000),
