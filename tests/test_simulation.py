@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from nmp_sumo.sim.session import Session, SumoInputs
 from nmp_sumo.sim.tracker import Trajectory
 
+ROOT = Path(__file__).resolve().parent.parent
 LANE0_Y = -4.8  # centre of lane E_0 (netconvert: two 3.2 m lanes right of the centre line)
 LANE1_Y = -1.6
 
@@ -177,3 +180,33 @@ def test_only_the_session_module_imports_libsumo():
             if any(n.split(".")[0] == "libsumo" for n in names):
                 found.append(path.relative_to(pkg).as_posix())
     assert found == ["sim/session.py"]
+
+
+def test_an_external_ego_at_its_lanes_end_stays_on_the_network():
+    """SUMO's moveToXY puts a bumper 0.38 m left of a lane's centre line, a few centimetres from
+    the lane's end, onto no lane for a step; the ego is still on its lane there and goes on onto
+    the junction lane (grid_town's left-turn bay B3B2.bay_2 into :B2_3_0)."""
+    import libsumo
+
+    from nmp_sumo.sim.ego import LANE_END_GAP
+
+    net = ROOT / "sumo_nets" / "grid_town" / "grid_town.net.xml"
+    with Session(SumoInputs(net=net), seed=1) as s:
+        s.add_ego(["B3B2.bay", "B2C2"], mode="external", depart_lane="2", depart_pos="30", depart_speed="0")
+        st = s.step()
+        t = st.time + np.arange(0.0, 60.0, 0.5)
+        s.command_ego(Trajectory(t, np.stack([np.full_like(t, 177.97), st.ego.y - 0.25 * (t - st.time)], axis=1)))
+        unmapped, lanes = 0, []
+        for _ in range(400):
+            st = s.step()
+            raw = libsumo.vehicle.getLaneID("ego")
+            lanes.append(st.ego.lane)
+            if raw == "":
+                unmapped += 1
+                assert st.ego.lane == "B3B2.bay_2"
+                assert abs(st.ego.y - 2.25 - 335.9) <= LANE_END_GAP  # the bumper at the lane's end
+            assert not st.ego.off_network
+            if st.ego.lane.startswith(":"):
+                break
+        assert unmapped >= 1  # SUMO's dead band was crossed (the test means something)
+        assert lanes[-1] == ":B2_3_0"

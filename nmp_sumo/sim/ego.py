@@ -11,6 +11,7 @@
 
 from __future__ import annotations
 
+import math
 from types import ModuleType
 
 from nmp_sumo.geometry import centre_to_front_bumper, heading_to_sumo_angle
@@ -22,6 +23,16 @@ MODES = ("human", "external")
 # SUMO's defaults that ``human`` mode gives back: all speed checks on, default lane-change mode
 _HUMAN_SPEED_MODE = 31
 _HUMAN_LANE_CHANGE_MODE = 1621
+# SUMO's moveToXY (keepRoute=2) maps a front bumper a few centimetres past a lane's end onto no
+# lane, although the lane's junction lane starts right there: traced at grid_town's B2, where a
+# bumper 0.38 m left of B3B2.bay_2's centre line and 2.7 deg off it is on no lane from 4 to 1 cm
+# before the end point (y 335.86-335.89 against 335.90) and on the left-turn lane :B2_3_0 past
+# it, with SUMO's route of the moment re-routed straight on.  A bumper within LANE_END_GAP [m]
+# of the end of the lane SUMO had the ego on, along the lane, and on the lane sideways, is still
+# on that lane, for up to LANE_END_STEPS steps in a row; beyond either the ego is off the
+# network (episode.LEFT_NETWORK)
+LANE_END_GAP = 0.3
+LANE_END_STEPS = 5
 
 
 def check_mode(mode: str) -> str:
@@ -43,6 +54,9 @@ class Ego:
         self.route_index = 0
         self.tracker: BicycleTracker | None = None
         self.inserted = False  # SUMO has placed it in the net (seen in a read-out)
+        self._bumper: tuple[float, float] | None = None  # the front bumper last pushed [m]
+        self._last_lane = ""  # the last lane SUMO had the ego on
+        self._unmapped = 0  # steps in a row kept on _last_lane by the lane-end rule
 
     @classmethod
     def insert(cls, sumo: ModuleType, tracker_cfg: TrackerConfig, route_edges: tuple[str, ...],
@@ -96,6 +110,7 @@ class Ego:
         ``length`` [m]) there in SUMO, before SUMO's step."""
         s = self.tracker.step(t_now, dt)
         fx, fy = centre_to_front_bumper(s.x, s.y, s.heading, length)
+        self._bumper = (float(fx), float(fy))
         self._sumo.vehicle.moveToXY(self.id, "", -1, float(fx), float(fy),
                                     float(heading_to_sumo_angle(s.heading)), 2)
         self._sumo.vehicle.setSpeed(self.id, s.speed)
@@ -120,6 +135,7 @@ class Ego:
             a.speed[i], a.accel[i] = ts.speed, ts.accel
             a.yaw_rate[i] = self.tracker.yaw_rate
             curv = self.tracker.curvature
+            a.lane[i] = self._lane_end_rule(str(a.lane[i]))
             edge = a.lane[i].rsplit("_", 1)[0]
             if edge and not edge.startswith(":") and edge in self.route_edges[self.route_index:]:
                 self.route_index = self.route_edges.index(edge, self.route_index)
@@ -133,6 +149,31 @@ class Ego:
                         float(a.accel[i]), float(a.yaw_rate[i]), curv, float(a.length[i]),
                         float(a.width[i]), str(a.lane[i]), self.route_edges, self.route_index,
                         self.mode), i
+
+    def _lane_end_rule(self, lane: str) -> str:
+        """The ego's lane (``LANE_END_GAP``): SUMO's, or the one it was on when SUMO puts a bumper
+        at that lane's end onto no lane."""
+        if lane:
+            self._last_lane, self._unmapped = lane, 0
+            return lane
+        if not self._last_lane or self._bumper is None or self._unmapped >= LANE_END_STEPS:
+            return lane
+        try:
+            shape = self._sumo.lane.getShape(self._last_lane)
+            half_width = 0.5 * self._sumo.lane.getWidth(self._last_lane)
+        except Exception:  # the lane is gone (never for a loaded net): off the network
+            return lane
+        (x0, y0), (x1, y1) = shape[-2], shape[-1]
+        seg = math.hypot(x1 - x0, y1 - y0)
+        if seg <= 0.0:
+            return lane
+        ux, uy = (x1 - x0) / seg, (y1 - y0) / seg
+        dx, dy = self._bumper[0] - x1, self._bumper[1] - y1
+        # along the lane's last segment within LANE_END_GAP of its end, and on the lane sideways
+        if abs(dx * ux + dy * uy) > LANE_END_GAP or abs(dy * ux - dx * uy) > half_width:
+            return lane
+        self._unmapped += 1
+        return self._last_lane
 
     def _start_tracker(self, x: float, y: float, heading: float, speed: float,
                        curvature: float) -> None:
