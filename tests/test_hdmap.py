@@ -220,6 +220,10 @@ def test_route_leaves_out_the_turn_bay_that_leaves_it():
     straight = q.route_lanes(["EJ5", "EJ5.bay", "J5J4"])
     assert {"EJ5_0", "EJ5_1", "EJ5.bay_0", "EJ5.bay_1", "J5J4_0", "J5J4_1"} <= set(straight)
     assert "EJ5.bay_2" not in straight
+    # nor the junction lane into that bay (EJ5_1 forks into bay_1 and bay_2): only into bay_1
+    fork = [c for c in range(len(vm.link_from)) if vm.lane_ids[vm.link_from[c]] == "EJ5_1"]
+    into = {str(vm.lane_ids[vm.link_to[c]]): str(vm.lane_ids[vm.link_via[c]]) for c in fork}
+    assert into["EJ5.bay_1"] in straight and into["EJ5.bay_2"] not in straight
     left = q.route_lanes(["EJ5.bay", "J5S5"])
     assert [k for k in left if k.startswith("EJ5.bay_")] == ["EJ5.bay_2"]
     # the last edge keeps every lane; a route that does not connect keeps every lane too

@@ -210,3 +210,30 @@ def test_an_external_ego_at_its_lanes_end_stays_on_the_network():
                 break
         assert unmapped >= 1  # SUMO's dead band was crossed (the test means something)
         assert lanes[-1] == ":B2_3_0"
+
+
+def test_an_external_ego_that_stops_at_its_lanes_end_stays_on_the_network():
+    """A car that stops where SUMO lost it at its lane's end (the stop line) is kept on its route
+    by SUMO from then on: it stands there for 10 s and never leaves the network."""
+    import libsumo
+
+    net = ROOT / "sumo_nets" / "grid_town" / "grid_town.net.xml"
+    with Session(SumoInputs(net=net), seed=1) as s:
+        s.add_ego(["B3B2.bay", "B2C2"], mode="external", depart_lane="2", depart_pos="30", depart_speed="0")
+        st = s.step()
+        t = st.time + np.arange(0.0, 60.0, 0.5)
+        s.command_ego(Trajectory(t, np.stack([np.full_like(t, 177.97), st.ego.y - 0.25 * (t - st.time)], axis=1)))
+        held, lanes = None, set()
+        for k in range(600):
+            st = s.step()
+            assert not st.ego.off_network
+            if held is None and libsumo.vehicle.getLaneID("ego") == "":
+                held = k  # stop right here
+                t = st.time + np.arange(0.0, 30.0, 0.5)
+                s.command_ego(Trajectory(t, np.stack([np.full_like(t, st.ego.x), np.full_like(t, st.ego.y)], axis=1)))
+            elif held is not None:
+                lanes.add(libsumo.vehicle.getLaneID("ego"))
+                if k >= held + 100:
+                    break
+        assert held is not None and k == held + 100
+        assert st.ego.speed < 0.05 and lanes <= {"B3B2.bay_2", ":B2_3_0"}

@@ -55,8 +55,10 @@ class Ego:
         self.tracker: BicycleTracker | None = None
         self.inserted = False  # SUMO has placed it in the net (seen in a read-out)
         self._bumper: tuple[float, float] | None = None  # the front bumper last pushed [m]
+        # the lane-end rule's state (_lane_end_rule); reset whenever the tracker (re)starts
         self._last_lane = ""  # the last lane SUMO had the ego on
-        self._unmapped = 0  # steps in a row kept on _last_lane by the lane-end rule
+        self._unmapped = 0  # steps in a row kept on a lane by the lane-end rule
+        self._end_lane = ""  # the lane at whose end SUMO lost the ego, while the bumper is there
 
     @classmethod
     def insert(cls, sumo: ModuleType, tracker_cfg: TrackerConfig, route_edges: tuple[str, ...],
@@ -111,8 +113,13 @@ class Ego:
         s = self.tracker.step(t_now, dt)
         fx, fy = centre_to_front_bumper(s.x, s.y, s.heading, length)
         self._bumper = (float(fx), float(fy))
+        # once SUMO lost the ego at a lane's end (_lane_end_rule), within its route while the
+        # bumper stays there: SUMO then keeps it on that lane or its junction lane (a car standing
+        # at its stop line is not carried off the network), and freely again past it
+        if self._end_lane and not self._at_end(self._end_lane):
+            self._end_lane = ""
         self._sumo.vehicle.moveToXY(self.id, "", -1, float(fx), float(fy),
-                                    float(heading_to_sumo_angle(s.heading)), 2)
+                                    float(heading_to_sumo_angle(s.heading)), 1 if self._end_lane else 2)
         self._sumo.vehicle.setSpeed(self.id, s.speed)
 
     def observe(self, actors: Actors, subscriptions: dict) -> tuple[EgoState | None, int]:
@@ -150,34 +157,51 @@ class Ego:
                         float(a.width[i]), str(a.lane[i]), self.route_edges, self.route_index,
                         self.mode), i
 
+    def _at_end(self, lane: str) -> bool:
+        """The front bumper last pushed is within ``LANE_END_GAP`` of ``lane``'s end along its last
+        segment, and on the lane sideways."""
+        if not lane or self._bumper is None:
+            return False
+        try:
+            shape = self._sumo.lane.getShape(lane)
+            half_width = 0.5 * self._sumo.lane.getWidth(lane)
+        except Exception:  # the lane is gone (never for a loaded net)
+            return False
+        (x0, y0), (x1, y1) = shape[-2], shape[-1]
+        seg = math.hypot(x1 - x0, y1 - y0)
+        if seg <= 0.0:
+            return False
+        ux, uy = (x1 - x0) / seg, (y1 - y0) / seg
+        dx, dy = self._bumper[0] - x1, self._bumper[1] - y1
+        return abs(dx * ux + dy * uy) <= LANE_END_GAP and abs(dy * ux - dx * uy) <= half_width
+
     def _lane_end_rule(self, lane: str) -> str:
         """The ego's lane (``LANE_END_GAP``): SUMO's, or the one it was on when SUMO puts a bumper
         at that lane's end onto no lane."""
         if lane:
             self._last_lane, self._unmapped = lane, 0
             return lane
-        if not self._last_lane or self._bumper is None or self._unmapped >= LANE_END_STEPS:
-            return lane
-        try:
-            shape = self._sumo.lane.getShape(self._last_lane)
-            half_width = 0.5 * self._sumo.lane.getWidth(self._last_lane)
-        except Exception:  # the lane is gone (never for a loaded net): off the network
-            return lane
-        (x0, y0), (x1, y1) = shape[-2], shape[-1]
-        seg = math.hypot(x1 - x0, y1 - y0)
-        if seg <= 0.0:
-            return lane
-        ux, uy = (x1 - x0) / seg, (y1 - y0) / seg
-        dx, dy = self._bumper[0] - x1, self._bumper[1] - y1
-        # along the lane's last segment within LANE_END_GAP of its end, and on the lane sideways
-        if abs(dx * ux + dy * uy) > LANE_END_GAP or abs(dy * ux - dx * uy) > half_width:
+        end = self._end_lane or self._last_lane
+        if self._unmapped >= LANE_END_STEPS or not self._at_end(end):
             return lane
         self._unmapped += 1
-        return self._last_lane
+        self._end_lane = end
+        # SUMO re-routed the ego when it lost it (straight on, by its heading): its route again,
+        # from the lane's edge, for the next pushes (moveToXY within the route while the bumper
+        # is at this lane's end: push_pose)
+        edge = end.rsplit("_", 1)[0]
+        if edge in self.route_edges[self.route_index:]:
+            try:
+                self._sumo.vehicle.setRoute(self.id, list(self.route_edges[self.route_edges.index(
+                    edge, self.route_index):]))
+            except Exception:  # SUMO refuses the route: the next push maps the ego freely
+                pass
+        return end
 
     def _start_tracker(self, x: float, y: float, heading: float, speed: float,
                        curvature: float) -> None:
         self.tracker = BicycleTracker(self._tracker_cfg, x, y, heading, speed, curvature)
+        self._bumper, self._last_lane, self._unmapped, self._end_lane = None, "", 0, ""
         self._sumo.vehicle.setSpeedMode(self.id, 0)
         self._sumo.vehicle.setLaneChangeMode(self.id, 0)
 

@@ -42,17 +42,26 @@ def route_lane_indices(vm: VectorMap, route_edges: Sequence[str]) -> list[int]:
         if e not in vm.edge_lanes:
             raise ValueError(f"route_edges: unknown edge {e!r} in {vm.net_path}")
         lanes_of.append([i for i in vm.edge_lanes[e] if vm.lane_drivable[i]])
-    for k, lanes in enumerate(lanes_of):
-        if k + 1 == len(lanes_of):
-            for i in lanes:
-                add(i)
-            break
+    # the lanes of each edge from which the route goes on: every lane of the last edge; before
+    # it, those with a connection to the next edge (all of them when none has one)
+    kept = [list(lanes) for lanes in lanes_of]
+    for k in range(len(lanes_of) - 1):
         target = set(lanes_of[k + 1])
-        going_on = [i for i in lanes if any(int(vm.link_to[c]) in target for c in vm.links_from.get(i, ()))]
-        for i in going_on or lanes:
+        going_on = [i for i in lanes_of[k]
+                    if any(int(vm.link_to[c]) in target for c in vm.links_from.get(i, ()))]
+        kept[k] = going_on or lanes_of[k]
+    for k, lanes in enumerate(kept):
+        for i in lanes:
             add(i)
-        frontier = [int(vm.link_via[c]) for i in lanes for c in vm.links_from.get(i, ())
-                    if int(vm.link_to[c]) in target and vm.link_via[c] >= 0]
+        if k + 1 == len(kept):
+            break
+        # the junction lanes from those lanes into the next edge's kept lanes (into any of its
+        # lanes when none leads there): not the mouth of a turn bay that leaves the route
+        links = [c for i in lanes for c in vm.links_from.get(i, ()) if vm.link_via[c] >= 0]
+        kept_next, next_lanes = set(kept[k + 1]), set(lanes_of[k + 1])
+        into = ([c for c in links if int(vm.link_to[c]) in kept_next]
+                or [c for c in links if int(vm.link_to[c]) in next_lanes])
+        frontier = [int(vm.link_via[c]) for c in into]
         while frontier:
             v = frontier.pop()
             if v in seen:
