@@ -175,6 +175,18 @@ def test_other_format_version_is_a_clear_error(small, tmp_path):
         open_dataset(old)
 
 
+def test_a_rerun_into_a_dataset_of_the_older_route_channel_is_refused(small, tmp_path):
+    import shutil
+
+    old = tmp_path / "old_route"
+    shutil.copytree(small, old)
+    m = json.loads((old / "manifest.json").read_text())
+    del m["route_lanes"]  # made when the route channel drew every lane of the route's edges
+    (old / "manifest.json").write_text(json.dumps(m))
+    proc = generate(old, 2, "--workers", "1", check=False)
+    assert proc.returncode == 2 and "route_lanes differs" in proc.stderr and "Traceback" not in proc.stderr
+
+
 def test_a_union_of_datasets_reads_each_part_under_its_own_key(small, dense, tmp_path):
     from nmp_sumo.dataset import DatasetUnion
 
@@ -197,6 +209,15 @@ def test_a_union_of_datasets_reads_each_part_under_its_own_key(small, dense, tmp
     m["map_channels"] += 1
     (other / "manifest.json").write_text(json.dumps(m))
     with pytest.raises(UserError, match=rf"{other}.*must match"):
+        open_dataset([small, other], "all", p)
+    # and one whose route channel drew every lane of the route's edges (no route_lanes: made by
+    # an older nmp-sumo), naming both
+    m = read_manifest(dense)
+    assert m["route_lanes"] == "going_on"
+    del m["route_lanes"]
+    (other / "manifest.json").write_text(json.dumps(m))
+    assert open_dataset(other, "all", p).route_lanes == "every"
+    with pytest.raises(UserError, match=rf"{other}.*'every'.*{small}.*'going_on'.*regenerate"):
         open_dataset([small, other], "all", p)
 
 

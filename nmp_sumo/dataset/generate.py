@@ -45,6 +45,7 @@ from nmp_sumo.sensors.lidar.sensor import LidarConfig
 from nmp_sumo.fileio import atomic_write_bytes
 from nmp_sumo.sim.log import read_log
 from nmp_sumo.sim.nets import nets_root
+from nmp_sumo.sensors.hdmap.channels import ROUTE_LANES, ROUTE_LANES_BEFORE
 from nmp_sumo.sensors.renderer import MAP_CHANNELS, lidar_for_preset
 
 SPLITS = ("train", "val", "test")
@@ -159,6 +160,7 @@ def _manifest_header(args, preset_name: str, cfg: DatasetConfig, lidar: LidarCon
         "config": cfg.to_dict(),
         "lidar": {k: (list(v) if isinstance(v, tuple) else v) for k, v in lidar.__dict__.items()},
         "map_channels": MAP_CHANNELS,
+        "route_lanes": ROUTE_LANES,
         "sources": args.sources,
         "seed": args.seed,
     }
@@ -182,8 +184,8 @@ def generate(args: argparse.Namespace, command: str) -> dict:
     manifest = {**header, "episodes": {}}
     if (out / "manifest.json").is_file():
         old = read_manifest(out)
-        for k in ("preset", "config", "lidar", "map_channels", "sources", "seed"):
-            if old.get(k) != header[k]:
+        for k in ("preset", "config", "lidar", "map_channels", "route_lanes", "sources", "seed"):
+            if old.get(k, ROUTE_LANES_BEFORE if k == "route_lanes" else None) != header[k]:
                 raise UserError(f"{out}: made by a different command (its {k} differs); use another "
                                 f"--out, or the original command: {old.get('command')}")
         manifest["episodes"] = dict(old.get("episodes", {}))

@@ -26,6 +26,7 @@ from nmp_sumo.errors import UserError
 from nmp_sumo.sim.log import EpisodeLog, read_log
 from nmp_sumo.sim.nets import nets_root
 from nmp_sumo.dataset.sample import Sample
+from nmp_sumo.sensors.hdmap.channels import ROUTE_LANES_BEFORE
 from nmp_sumo.sensors.hdmap.vector import VectorMap, load_vector_map
 from nmp_sumo.sim.state import SignalLink, WorldState
 
@@ -91,6 +92,8 @@ class NMPDataset:
         self.grid = self.preset.grid
         self.time = self.preset.time
         self.map_channels = int(m["map_channels"])
+        # what its route channel draws (channels.ROUTE_LANES; older datasets drew every lane)
+        self.route_lanes = str(m.get("route_lanes", ROUTE_LANES_BEFORE))
         if split not in ("train", "val", "test", "all"):
             raise UserError(f"split: expected train, val, test or all, got {split!r}")
         self.split = split
@@ -233,9 +236,15 @@ class DatasetUnion:
                     f"{first.root} with the {first.preset.name!r} preset ({first.grid.H}x{first.grid.W} "
                     f"at {first.grid.voxel} m, {first.time.num_sweeps} sweeps, {first.map_channels} map "
                     f"channels): datasets that train together must match")
+            if p.route_lanes != first.route_lanes:
+                raise UserError(
+                    f"{p.root}: its route channel draws {p.route_lanes!r} lanes of the route, {first.root} "
+                    f"{first.route_lanes!r} ones (the channel changed between nmp-sumo versions): "
+                    f"datasets that train together must match; regenerate the older one")
         self.parts = list(parts)
         self.preset, self.grid, self.time = first.preset, first.grid, first.time
         self.map_channels = first.map_channels
+        self.route_lanes = first.route_lanes
         self.split = first.split
         self._offsets = np.concatenate([[0], np.cumsum([len(p) for p in self.parts])])
 

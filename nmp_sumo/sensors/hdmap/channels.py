@@ -53,6 +53,11 @@ CHANNELS: tuple[Channel, ...] = (
             "lane speed limit, 0..255 = 0..speed_norm [m/s] (not binary)"),
 )
 NUM_CHANNELS = len(CHANNELS)
+# What the ``route`` channel draws, as a dataset's manifest records it (``route_lanes``):
+# "going_on", the lanes from which the route goes on (queries.route_lane_indices); a manifest
+# without the key was made when the channel drew "every" lane of the route's edges
+ROUTE_LANES = "going_on"
+ROUTE_LANES_BEFORE = "every"
 STATIC_BINARY = tuple(c.index for c in CHANNELS if c.static and c.index != SPEED_LIMIT)
 
 # SUMO traffic-light state char -> channel (o / O = off: no channel)
