@@ -8,9 +8,13 @@
 #
 #   bash training/recipes/cpu_long.sh      # from the repository root, after `make install`
 #
-# Resumable: the datasets regenerate byte for byte (SKIP_GENERATE=1 skips them), and a re-run of
-# `train` continues from $RUN/last.pt. A run that outlives a session resumes from the resumable
-# checkpoint committed at $RESUME_FROM (copied to $RUN/last.pt when $RUN has none).
+# The datasets are made by the current nmp-sumo: their route channel draws the lanes from which
+# the route goes on, where the shipped model's drew every lane of the route's edges (manifest
+# key route_lanes), so the first steps also adapt it to that input.
+# Resumable: a re-run of `generate` skips finished episodes and changes no byte (SKIP_GENERATE=1
+# skips it), and a re-run of `train` continues from $RUN/last.pt. A run that outlives a session
+# resumes from the resumable checkpoint committed at $RESUME_FROM (copied to $RUN/last.pt when
+# $RUN has none).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-.venv/bin}
