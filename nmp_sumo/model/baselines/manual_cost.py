@@ -4,8 +4,8 @@
 all detected objects' bounding boxes define area of a high cost set to 255; cost of any other
 area is set to a default value 100."
 
-- Roads going forward: the map raster's ``ROUTE`` channel (the lanes of the ego's route ahead,
-  through the junction lanes connecting them); when a frame has no route lit, the ``DRIVABLE``
+- Roads going forward: the map raster's ``ROUTE`` channel (the lanes of the ego's route ahead
+  from which it goes on, through the junction lanes connecting them); when a frame has no route lit, the ``DRIVABLE``
   channel instead (:func:`road_mask`).
 - Detected boxes: the model's own detections (:func:`nmp_sumo.model.decode.decode_detections`
   above ``score_threshold``), each filled at timestep ``t`` with its *forecast* box at ``t`` -- so

@@ -253,7 +253,8 @@ class MapRasterizer:
     def route_indices(self, route_lanes: Sequence[str] | None,
                       route_edges: Sequence[str] | None) -> np.ndarray:
         """Lane indices drawn in the route channel (``route_lanes`` ids and/or the lanes of
-        ``route_edges`` through their junctions); unknown lane ids are ignored."""
+        ``route_edges`` from which the route goes on, through their junctions:
+        :func:`~nmp_sumo.sensors.hdmap.queries.route_lane_indices`); unknown lane ids are ignored."""
         idx: list[int] = []
         if route_edges:
             key = tuple(route_edges)
