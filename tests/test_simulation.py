@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -182,6 +184,18 @@ def test_only_the_session_module_imports_libsumo():
     assert found == ["sim/session.py"]
 
 
+@contextmanager
+def _creeping_to_the_end_of_b3b2_bay_2() -> Iterator[Session]:
+    """A session on grid_town whose external ego creeps at 0.25 m/s along the left-turn bay
+    B3B2.bay_2, 0.38 m left of its centre line, towards its end (y 335.9) and on."""
+    with Session(SumoInputs(net=ROOT / "sumo_nets" / "grid_town" / "grid_town.net.xml"), seed=1) as s:
+        s.add_ego(["B3B2.bay", "B2C2"], mode="external", depart_lane="2", depart_pos="30", depart_speed="0")
+        st = s.step()
+        t = st.time + np.arange(0.0, 60.0, 0.5)
+        s.command_ego(Trajectory(t, np.stack([np.full_like(t, 177.97), st.ego.y - 0.25 * (t - st.time)], axis=1)))
+        yield s
+
+
 def test_an_external_ego_at_its_lanes_end_stays_on_the_network():
     """SUMO's moveToXY puts a bumper 0.38 m left of a lane's centre line, a few centimetres from
     the lane's end, onto no lane for a step; the ego is still on its lane there and goes on onto
@@ -190,12 +204,7 @@ def test_an_external_ego_at_its_lanes_end_stays_on_the_network():
 
     from nmp_sumo.sim.ego import LANE_END_GAP
 
-    net = ROOT / "sumo_nets" / "grid_town" / "grid_town.net.xml"
-    with Session(SumoInputs(net=net), seed=1) as s:
-        s.add_ego(["B3B2.bay", "B2C2"], mode="external", depart_lane="2", depart_pos="30", depart_speed="0")
-        st = s.step()
-        t = st.time + np.arange(0.0, 60.0, 0.5)
-        s.command_ego(Trajectory(t, np.stack([np.full_like(t, 177.97), st.ego.y - 0.25 * (t - st.time)], axis=1)))
+    with _creeping_to_the_end_of_b3b2_bay_2() as s:
         unmapped, lanes = 0, []
         for _ in range(400):
             st = s.step()
@@ -217,12 +226,7 @@ def test_an_external_ego_that_stops_at_its_lanes_end_stays_on_the_network():
     by SUMO from then on: it stands there for 10 s and never leaves the network."""
     import libsumo
 
-    net = ROOT / "sumo_nets" / "grid_town" / "grid_town.net.xml"
-    with Session(SumoInputs(net=net), seed=1) as s:
-        s.add_ego(["B3B2.bay", "B2C2"], mode="external", depart_lane="2", depart_pos="30", depart_speed="0")
-        st = s.step()
-        t = st.time + np.arange(0.0, 60.0, 0.5)
-        s.command_ego(Trajectory(t, np.stack([np.full_like(t, 177.97), st.ego.y - 0.25 * (t - st.time)], axis=1)))
+    with _creeping_to_the_end_of_b3b2_bay_2() as s:
         held, lanes = None, set()
         for k in range(600):
             st = s.step()

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from types import ModuleType
 
-from nmp_sumo.geometry import centre_to_front_bumper, heading_to_sumo_angle
+from nmp_sumo.geometry import centre_to_front_bumper, heading_to_sumo_angle, world_to_ego
 from nmp_sumo.sim.failure import SimulationError, one_line
 from nmp_sumo.sim.state import Actors, EgoState, WorldState
 from nmp_sumo.sim.tracker import BicycleTracker, TrackerConfig, Trajectory
@@ -23,8 +23,8 @@ MODES = ("human", "external")
 # SUMO's defaults that ``human`` mode gives back: all speed checks on, default lane-change mode
 _HUMAN_SPEED_MODE = 31
 _HUMAN_LANE_CHANGE_MODE = 1621
-# SUMO's moveToXY (keepRoute=2) maps a front bumper a few centimetres past a lane's end onto no
-# lane, although the lane's junction lane starts right there: traced at grid_town's B2, where a
+# SUMO's moveToXY (keepRoute=2) maps a front bumper a few centimetres before a lane's end onto
+# no lane, although the lane's junction lane starts right there: traced at grid_town's B2, where a
 # bumper 0.38 m left of B3B2.bay_2's centre line and 2.7 deg off it is on no lane from 4 to 1 cm
 # before the end point (y 335.86-335.89 against 335.90) and on the left-turn lane :B2_3_0 past
 # it, with SUMO's route of the moment re-routed straight on.  A bumper within LANE_END_GAP [m]
@@ -168,12 +168,11 @@ class Ego:
         except Exception:  # the lane is gone (never for a loaded net)
             return False
         (x0, y0), (x1, y1) = shape[-2], shape[-1]
-        seg = math.hypot(x1 - x0, y1 - y0)
-        if seg <= 0.0:
+        if x0 == x1 and y0 == y1:
             return False
-        ux, uy = (x1 - x0) / seg, (y1 - y0) / seg
-        dx, dy = self._bumper[0] - x1, self._bumper[1] - y1
-        return abs(dx * ux + dy * uy) <= LANE_END_GAP and abs(dy * ux - dx * uy) <= half_width
+        # the bumper in the frame of the lane's last segment, at its end
+        along, across = world_to_ego(self._bumper, (x1, y1), math.atan2(y1 - y0, x1 - x0))
+        return abs(along) <= LANE_END_GAP and abs(across) <= half_width
 
     def _lane_end_rule(self, lane: str) -> str:
         """The ego's lane (``LANE_END_GAP``): SUMO's, or the one it was on when SUMO puts a bumper
