@@ -27,9 +27,7 @@ STEPS=${STEPS:-5000}
 RESUME_FROM=${RESUME_FROM:-training/checkpoints/cpu_long_resume.pt}
 
 if [ "${SKIP_GENERATE:-0}" != 1 ]; then
-  SKIP_TRAIN=1 bash training/recipes/cpu_mix_yield.sh
-  "$BIN/nmp-sumo" generate --scenario priority_yield --episodes 16 --seed 7000 --duration 120 \
-    --egos 12 --stride 8 --out "$PY" --workers 2
+  BIN="$BIN" MIX="$MIX" SYN="$SYN" PY="$PY" SKIP_TRAIN=1 bash training/recipes/cpu_mix_start.sh
 fi
 
 if [ ! -f "$RUN/last.pt" ] && [ -f "$RESUME_FROM" ]; then

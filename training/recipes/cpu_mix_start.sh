@@ -8,8 +8,8 @@
 #   bash training/recipes/cpu_mix_start.sh      # from the repository root, after `make install`
 #
 # Stage 2 is training/recipes/cpu_mix_yield.sh (its datasets at $MIX / $SYN, its exported model
-# at $INIT). Resumable: `generate` skips finished episodes, a re-run of `train` continues from
-# $RUN/last.pt.
+# at $INIT). SKIP_GENERATE=1 or SKIP_TRAIN=1 runs one step alone. Resumable: `generate` skips
+# finished episodes, a re-run of `train` continues from $RUN/last.pt.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-.venv/bin}
@@ -25,6 +25,8 @@ if [ "${SKIP_GENERATE:-0}" != 1 ]; then
   "$BIN/nmp-sumo" generate --scenario priority_yield --episodes 16 --seed 7000 --duration 120 \
     --egos 12 --stride 8 --out "$PY" --workers 2
 fi
+
+[ "${SKIP_TRAIN:-0}" = 1 ] && exit 0
 
 RESUME=()
 [ -f "$RUN/last.pt" ] && RESUME=(--resume)
