@@ -2,15 +2,14 @@
 # The shipped planner (nmp_sumo/model/weights/nmp_cpu.pt) trained on, as long as the machine
 # allows, on the shipped model's stage-6 union (data/mix + data/syn + data/py05, the datasets of
 # training/recipes/cpu_mix_start.sh) with the same loss and balancing, a fresh cosine schedule of
-# $STEPS steps. The shipped model saw 12,200 steps x 8 in all; its detector is its weakest part
-# (open loop: recall 0.40 / 0.33 of the vehicles 10-20 / 20-30 m ahead in the ego's lane at its
-# threshold, and the collision guard sees only what it detects).
+# $STEPS steps. The datasets are made by the current nmp-sumo: their route channel draws the lanes
+# from which the route goes on, where the shipped model's drew every lane of the route's edges
+# (manifest key route_lanes), so the first steps also adapt it to that input.
 #
 #   bash training/recipes/cpu_long.sh      # from the repository root, after `make install`
 #
-# The datasets are made by the current nmp-sumo: their route channel draws the lanes from which
-# the route goes on, where the shipped model's drew every lane of the route's edges (manifest
-# key route_lanes), so the first steps also adapt it to that input.
+# STEPS=3200 made training/checkpoints/cpu_long.pt (its JSON has the provenance; 62 minutes on
+# 2 cores), which was not shipped: see docs/results.md, How the trained models were made.
 # Resumable: a re-run of `generate` skips finished episodes and changes no byte (SKIP_GENERATE=1
 # skips it), and a re-run of `train` continues from $RUN/last.pt. A run that outlives a session
 # resumes from the resumable checkpoint committed at $RESUME_FROM (copied to $RUN/last.pt when
@@ -23,7 +22,7 @@ SYN=${SYN:-data/syn}
 PY=${PY:-data/py05}
 RUN=${RUN:-runs/cpu_long}
 INIT=${INIT:-nmp_sumo/model/weights/nmp_cpu.pt}
-STEPS=${STEPS:-5000}
+STEPS=${STEPS:-3200}
 RESUME_FROM=${RESUME_FROM:-training/checkpoints/cpu_long_resume.pt}
 
 if [ "${SKIP_GENERATE:-0}" != 1 ]; then
