@@ -64,12 +64,17 @@ def test_resume_reproduces_the_uninterrupted_run(tmp_path):
     ds = SyntheticDataset(TINY, 6, seed=3)
     full = train(quick(steps=6), ds, None, tmp_path / "full")
     cut = _InterruptedDataset(TINY, 6, seed=3)
-    cut.limit = 3 * 2  # three steps of batch 2, then the fourth step's data is never read
+    cut.limit = 4 * 2  # four steps of batch 2, then the fifth step's data is never read
     with pytest.raises(KeyboardInterrupt):
         train(quick(steps=6, ckpt_every=3), cut, None, tmp_path / "cut")
     assert load_checkpoint(tmp_path / "cut" / "last.pt")[3] == 3
+    assert len(losses(tmp_path / "cut")) == 4  # step 4 was logged after the last checkpoint
+    with open(tmp_path / "cut" / "losses.jsonl", "a") as f:
+        f.write('{"step": 5, "tot')  # and a line torn by the kill
     res = train(quick(steps=6, ckpt_every=3), ds, None, tmp_path / "cut", resume=True)
     assert res.step == 6
+    steps = [json.loads(line)["step"] for line in open(tmp_path / "cut" / "losses.jsonl")]
+    assert steps == [1, 2, 3, 4, 5, 6]  # each step once: the resume wrote 4 again, not twice
     assert losses(tmp_path / "cut") == full.losses  # bit-identical
     model, preset, cfg, step = load_checkpoint(tmp_path / "cut" / "last.pt")
     assert step == 6 and preset.name == "tiny" and cfg.steps == 6

@@ -31,6 +31,7 @@ of the same global batch; BatchNorm statistics are synchronized) follow the same
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import os
 from dataclasses import dataclass
@@ -43,6 +44,7 @@ import torch.distributed as dist
 from nmp_sumo.config import Preset, get_preset
 from nmp_sumo.dataset.sample import Batch, SampleDataset, collate
 from nmp_sumo import jsonio
+from nmp_sumo.fileio import atomic_write_text
 from nmp_sumo.errors import UserError
 from nmp_sumo.model.baselines.ego_motion import imitation_loss
 from nmp_sumo.model.checkpoint import build_model, check_dataset, in_channels, predict_positions, \
@@ -104,6 +106,26 @@ def _dist_setup() -> tuple[int, int, torch.device]:
         torch.cuda.set_device(local)
         return rank, world, torch.device("cuda", local)
     return rank, world, torch.device("cpu")
+
+
+def _keep_rows_to(path: Path, step: int) -> None:
+    """Drop the rows of a run log (``losses.jsonl``, ``val.jsonl``) past ``step``.
+
+    A run stopped between two checkpoints has logged steps that its resume trains and logs again;
+    without this the curve holds those steps twice.  A torn last line (killed mid-write) goes too.
+    """
+    if not path.exists():
+        return
+    lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
+    kept = []
+    for line in lines:
+        try:
+            if int(json.loads(line)["step"]) <= step:
+                kept.append(line if line.endswith("\n") else line + "\n")
+        except (ValueError, KeyError, TypeError):
+            continue
+    if kept != lines:
+        atomic_write_text(path, "".join(kept))
 
 
 def _mean_over_ranks(x: torch.Tensor, world: int) -> torch.Tensor:
@@ -312,6 +334,9 @@ def train(cfg: TrainConfig, dataset_train: SampleDataset, dataset_val: SampleDat
         start = int(ck["step"])
     if rank == 0:
         out_dir.mkdir(parents=True, exist_ok=True)
+        if ck is not None:
+            for log in ("losses.jsonl", "val.jsonl"):
+                _keep_rows_to(out_dir / log, start)
     ddp = model
     if world > 1:
         ddp = torch.nn.parallel.DistributedDataParallel(
