@@ -81,7 +81,8 @@ def test_bad_plans_fall_back_to_braking_and_the_episode_is_scored(planner, reaso
 
 
 class _EmergencyEveryOther(Planner):
-    """Brakes to a stop straight ahead, and calls every other such plan an emergency brake."""
+    """Brakes to a stop straight ahead, calls every other such plan an emergency brake and every
+    third one an escape."""
 
     name = "emergency"
 
@@ -92,10 +93,10 @@ class _EmergencyEveryOther(Planner):
         from nmp_sumo.planning.fallback import brake_to_stop
         self.calls += 1
         p = brake_to_stop(inp, "")
-        return PlannedTrajectory(p.t, p.xy, emergency=self.calls % 2 == 0)
+        return PlannedTrajectory(p.t, p.xy, emergency=self.calls % 2 == 0, escape=self.calls % 3 == 0)
 
 
-def test_emergency_brakes_are_counted_per_episode_and_summed_per_suite():
+def test_emergency_brakes_and_escapes_are_counted_per_episode_and_summed_per_suite():
     from nmp_sumo.closedloop.suites import aggregate
 
     spec = spec_for_scenario("priority_yield", 2)
@@ -103,12 +104,14 @@ def test_emergency_brakes_are_counted_per_episode_and_summed_per_suite():
     res = run_closed_loop(spec, 2, planner, LoopConfig(replan_hz=5.0), steps=40)
     assert res.planning_failures == 0 and planner.calls == len(res.records) >= 10
     assert res.emergency_brakes == planner.calls // 2
+    assert res.escapes == planner.calls // 3 and res.escapes != res.emergency_brakes
     # a fallback plan is a failure, never an emergency brake
     nan = run_closed_loop(spec, 2, _NaNPlanner(), LoopConfig(replan_hz=5.0), steps=30)
-    assert nan.planning_failures == len(nan.records) and nan.emergency_brakes == 0
+    assert nan.planning_failures == len(nan.records) and nan.emergency_brakes == 0 and nan.escapes == 0
     eps = [{"planner": "nmp", "suite": "s", "seed": i, "status": "ok", "metrics": m}
-           for i, m in enumerate([{"emergency_brakes": 2}, {"emergency_brakes": 1}, {}])]
-    assert aggregate(eps)["nmp"]["s"]["emergency_brakes"] == 3  # an older episode without it adds none
+           for i, m in enumerate([{"emergency_brakes": 2, "escapes": 5}, {"emergency_brakes": 1}, {}])]
+    agg = aggregate(eps)["nmp"]["s"]
+    assert agg["emergency_brakes"] == 3 and agg["escapes"] == 5  # an older episode without it adds none
 
 
 def _straight_session(straight_net, straight_types) -> Session:

@@ -437,3 +437,88 @@ def test_offroad_counts_charge_a_box_corner_off_the_drivable_channel_once():
     assert offroad_counts(straight[None], np.full((1, 7), np.pi / 2), (4.5, 1.8), drv, g, 6).tolist() == [1]
     with pytest.raises(ValueError, match="offroad_steps"):
         GuardConfig(offroad_steps=-1)
+
+
+def _standing_cost(pl):
+    """Wrap ``pl``'s forward so that its cost volume rises with the distance ahead (within the
+    model's clip): the learned cost's argmin stands still, as traced at a yield line."""
+    import torch
+
+    g, clip = pl.preset.grid, float(pl.model.cfg.cost_clip)
+    forward = pl._forward
+    x = g.x_max - (np.arange(g.H) + 0.5) * g.voxel  # the rows' centres [m] ahead of the ego
+
+    def fwd(inp):
+        cost, step, boxes = forward(inp)
+        ramp = torch.as_tensor(np.clip(x, 0.0, None) / g.x_max * clip, dtype=cost.dtype)
+        return ramp[None, :, None].expand_as(cost).contiguous(), step, boxes
+
+    pl._forward = fwd
+    return pl
+
+
+def test_the_standstill_escape_moves_a_standing_ego_only_where_no_mover_is_charged():
+    """A learned cost that prices every move above standing: with the escape off the ego stands
+    for good; with it on, after ``escape_after`` s standing the cheapest hit-free candidate that
+    moves ``escape_move`` wins.  A wall of LiDAR returns 6.8 m ahead across the road, which a start from rest
+    reaches only after the first waypoint, charges every mover while escaping (the returns count
+    at every waypoint), so the ego keeps standing there."""
+    import dataclasses as dc
+
+    preset = get_preset("tiny")
+
+    def ends(guard, x, times):
+        pl = _standing_cost(_tiny_nmp(guard))
+        inp = _wall_input(preset, x, 0.0)
+        if x is not None:  # the wall across the whole grid: no swerve around it
+            g = preset.grid
+            inp.inputs[1, int(round((g.x_max - x) / g.voxel - 0.5)), :] = 1
+        return [float(np.hypot(*pl.plan(dc.replace(inp, time=t)).xy[-1])) for t in times], pl
+
+    times = [10.0, 10.5, 11.0, 11.5]
+    off, _ = ends(GuardConfig(), None, times)
+    assert max(off) < 1.0  # the learned cost alone stands
+    on, pl = ends(GuardConfig(escape_after=1.0), None, times)
+    assert max(on[:2]) < 1.0 and min(on[2:]) >= GuardConfig().escape_move
+    assert pl.collision_guard.escapes == 2
+    walled, pl = ends(GuardConfig(escape_after=1.0), 6.8, times)
+    assert max(walled) < 1.0 and pl.collision_guard.escapes == 2
+    for bad in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
+        with pytest.raises(ValueError, match=bad):
+            GuardConfig(**{bad: -1.0})
+
+
+def test_the_standstill_escape_lasts_until_the_ego_has_driven_its_distance():
+    from types import SimpleNamespace
+
+    from nmp_sumo.planning.guard import StandstillEscape
+
+    esc = StandstillEscape(GuardConfig(escape_after=2.0, escape_distance=10.0))
+    ego = lambda x, v: SimpleNamespace(x=x, y=0.0, speed=v)
+    assert [esc.update(t, ego(0.0, 0.0)) for t in (0.0, 1.0, 1.9)] == [False] * 3
+    assert esc.update(2.0, ego(0.0, 0.0))  # stood 2 s
+    assert esc.update(2.5, ego(4.0, 6.0)) and esc.update(3.0, ego(9.9, 8.0))  # still within 10 m
+    assert not esc.update(3.5, ego(10.1, 8.0))  # driven its distance: over, and moving
+    assert not esc.update(4.0, ego(12.0, 0.0)) and not esc.update(5.9, ego(12.0, 0.0))
+    assert esc.update(6.0, ego(12.0, 0.0))  # stood 2 s again
+    esc.reset()
+    assert not esc.update(6.5, ego(12.0, 0.0))
+    # a light that is not green holds it: no escape, and the count starts again after it
+    assert not esc.update(8.5, ego(12.0, 0.0), hold=True)
+    assert not esc.update(8.6, ego(12.0, 0.0)) and not esc.update(10.5, ego(12.0, 0.0))
+    assert esc.update(10.6, ego(12.0, 0.0))
+    from nmp_sumo.planning.guard import signal_holds
+    from nmp_sumo.sim.state import SignalLink
+
+    link = lambda lane, st: SignalLink("J", 0, lane, "out", "via", st)
+    inp = lambda lane, *links: SimpleNamespace(ego=SimpleNamespace(lane=lane), world=SimpleNamespace(signals=links))
+    assert signal_holds(inp("A_0", link("A_0", "r"), link("B_0", "G")))
+    assert signal_holds(inp("A_0", link("A_0", "G"), link("A_0", "y")))  # one of its links turns
+    assert not signal_holds(inp("A_0", link("A_0", "g"), link("B_0", "r")))  # a permissive green
+    assert not signal_holds(inp("", link("A_0", "r"))) and not signal_holds(SimpleNamespace(ego=ego(0, 0), world=None))
+    assert not StandstillEscape(GuardConfig()).update(100.0, ego(0.0, 0.0))  # off by default
+    # a stand interrupted by moving starts the count again
+    esc = StandstillEscape(GuardConfig(escape_after=2.0))
+    assert not esc.update(0.0, ego(0.0, 0.0)) and not esc.update(1.5, ego(0.5, 1.0))
+    assert not esc.update(2.0, ego(1.0, 0.0)) and not esc.update(3.9, ego(1.0, 0.0))
+    assert esc.update(4.0, ego(1.0, 0.0))

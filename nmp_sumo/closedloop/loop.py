@@ -77,6 +77,7 @@ class PlanRecord:
     reason: str  # why the fallback was taken ('' when the plan was used)
     latency: float  # [s] wall time of the planner call
     emergency: bool = False  # the plan used was an emergency brake (PlannedTrajectory.emergency)
+    escape: bool = False  # the plan used was ranked by the standstill escape (PlannedTrajectory.escape)
 
 
 def check_plan(plan: PlannedTrajectory, inp: PlannerInput, cfg: LoopConfig) -> str:
@@ -154,7 +155,7 @@ class ClosedLoop:
             session.command_ego(Trajectory(st.time + np.asarray(plan.t, dtype=np.float64),
                                            np.asarray(plan.xy, dtype=np.float64)))
         self.records.append(PlanRecord(st.time, bool(reason), reason, latency,
-                                       not reason and plan.emergency))
+                                       not reason and plan.emergency, not reason and plan.escape))
         if self.on_plan is not None:
             self.on_plan(st, plan)
 
@@ -186,6 +187,11 @@ class LoopResult:
     def emergency_brakes(self) -> int:
         """Planner calls whose plan, used, was an emergency brake."""
         return sum(r.emergency for r in self.records)
+
+    @property
+    def escapes(self) -> int:
+        """Planner calls whose plan, used, was ranked by the standstill escape."""
+        return sum(r.escape for r in self.records)
 
 
 def run_closed_loop(spec: EpisodeSpec, seed: int, planner: Planner | None, cfg: LoopConfig = LoopConfig(),

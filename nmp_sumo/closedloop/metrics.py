@@ -404,6 +404,7 @@ class EpisodeMetrics:
     duration: float = 0.0  # [s] simulated from the ego's first step
     planning_failures: int = 0  # fallback steps (closed loop only)
     emergency_brakes: int = 0  # planner calls that braked harder than the planner samples (nmp's guard)
+    escapes: int = 0  # planner calls ranked by the standstill escape (nmp's guard, guard.escape_after)
     plan_latency_ms: float = float("nan")  # mean planner wall time per call
     driving_score: float = 0.0  # [0, 100]
     cls: float = 0.0  # [0, 1]

@@ -78,7 +78,7 @@ COLUMNS = (
     ("solid_yellow_violations", "sum", "yellow"),
     ("progress_vs_sumo", "mean", "prog/SUMO"), ("time_to_goal", "mean", "t goal [s]"),
     ("comfortable", "mean", "comfort"), ("planning_failures", "sum", "fallbacks"),
-    ("emergency_brakes", "sum", "AEB"),
+    ("emergency_brakes", "sum", "AEB"), ("escapes", "sum", "escapes"),
     ("plan_latency_ms", "mean", "plan [ms]"), ("driving_score", "mean", "DS"), ("cls", "mean", "CLS"),
 )
 # columns read from the episode line itself rather than from its metrics
@@ -189,6 +189,7 @@ def _run_job(job: Job) -> dict:
     m = episode_metrics(trace, vm, MapQueries(vm))
     m.planning_failures = res.planning_failures
     m.emergency_brakes = res.emergency_brakes
+    m.escapes = res.escapes
     m.left_network = ep.terminated == LEFT_NETWORK
     if res.records:
         m.plan_latency_ms = float(np.mean([r.latency for r in res.records]) * 1e3)

@@ -62,6 +62,8 @@ class PlannedTrajectory:
     # an emergency brake: the plan brakes harder than the planner samples, because nothing it
     # samples keeps clear of an obstacle (NMP's guard, GuardConfig.emergency_decel)
     emergency: bool = False
+    # the standstill escape ranked this plan's candidates (NMP's guard, GuardConfig.escape_after)
+    escape: bool = False
     detections: np.ndarray | None = None  # (D, T, 5) world frame, for pictures (see above)
 
     def is_valid(self) -> bool:

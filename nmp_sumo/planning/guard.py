@@ -46,6 +46,18 @@ default: on the net exits traced so far it turns a swerve off the road into coll
 the ego standing on the oncoming lanes after the learned cost missed its turn
 (docs/deviations.md).
 
+A standstill escape (off by default: ``escape_after`` 0) ranks the candidates once the ego has
+stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that moves at
+least ``escape_move`` over the horizon before one that does not, then the learned cost.  While it
+lasts (until the ego has driven ``escape_distance`` from where it began), the current sweep's
+LiDAR returns count at every waypoint, not only the first ``lidar_steps``: from a stand, anything
+in the path now is taken to stay there.  The learned cost can hold a standing ego at a yield line
+although the guard finds many candidates that go and hit nothing (traced on priority_yield seed
+36: 150 s at the line, 28 % of the candidates driving on more than 8 m uncharged at the median
+plan); the escape lets such a candidate win, and leaves the ego standing wherever every mover is
+charged (a car in front, a forecast priority car), or whose lane's signal is not green (the
+count sees a red line only where a step crosses it, not once the bumper is over it).
+
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
 the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
 degrees (median heading error 9.6 / 7.3 degrees for vehicles 15-35 / 35-60 degrees off the ego's
@@ -115,6 +127,14 @@ class GuardConfig:
     # off the drivable channel of the model's own map input at any waypoint t = 1..offroad_steps
     # counts one hit (0: off)
     offroad_steps: int = 0
+    # the standstill escape (module docstring): after the ego has stood (slower than escape_speed
+    # [m/s]) for escape_after [s] in a row (0: off), a hit-free candidate that moves at least
+    # escape_move [m] over the horizon wins over a standing one, until the ego has driven
+    # escape_distance [m] from where it began; meanwhile the LiDAR returns count at every waypoint
+    escape_after: float = 0.0
+    escape_speed: float = 0.1
+    escape_move: float = 8.0
+    escape_distance: float = 15.0
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -140,6 +160,9 @@ class GuardConfig:
             raise ValueError(f"offroad_steps: must be an integer >= 0 (waypoints; 0: off), got {self.offroad_steps!r}")
         if not self.lidar_min_height >= 0:
             raise ValueError(f"lidar_min_height: must be >= 0 [m], got {self.lidar_min_height}")
+        for name in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
         if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
             raise ValueError(f"lane_min_angle, lane_max_angle: need 0 <= min <= max <= 90 [deg], got "
                              f"{self.lane_min_angle}, {self.lane_max_angle}")
@@ -529,6 +552,55 @@ def emergency_sampler(emergency_decel: float, sampler: SamplerConfig) -> Sampler
     return dataclasses.replace(sampler, min_accel=-emergency_decel, max_accel=sampler.min_accel)
 
 
+def signal_holds(inp) -> bool:
+    """The ego's lane has a signalled link that is not green (red, yellow, off-blinking): a
+    stand there is the light's, so the standstill escape waits (``inp.world.signals``, the live
+    state the map raster draws; False without them)."""
+    world = getattr(inp, "world", None)
+    lane = getattr(inp.ego, "lane", "")
+    if world is None or not lane:
+        return False
+    return any(s.in_lane == lane and s.state not in "Gg" for s in getattr(world, "signals", ()))
+
+
+class StandstillEscape:
+    """When the standstill escape is on (module docstring): :meth:`update` at each plan says
+    whether the ego has stood long enough, and stays so until it has driven
+    ``escape_distance`` from where the escape began."""
+
+    def __init__(self, cfg: GuardConfig) -> None:
+        self.cfg = cfg
+        self.reset()
+
+    def reset(self) -> None:
+        self.since: float | None = None  # [s] when the ego began to stand
+        self.origin: tuple[float, float] | None = None  # where the escape began (None: not escaping)
+
+    def update(self, now: float, ego, hold: bool = False) -> bool:
+        """Whether the escape ranks this plan; ``hold``: the ego has a reason to stand that no
+        candidate's count sees (its lane's signal is not green), which ends an escape and
+        restarts the count."""
+        cfg = self.cfg
+        if cfg.escape_after <= 0:
+            return False
+        if hold:
+            self.since = self.origin = None
+            return False
+        if self.origin is not None:
+            if np.hypot(ego.x - self.origin[0], ego.y - self.origin[1]) < cfg.escape_distance:
+                return True
+            self.origin = self.since = None
+        if ego.speed >= cfg.escape_speed:
+            self.since = None
+            return False
+        if self.since is None:
+            self.since = float(now)
+        if now - self.since + 1e-9 >= cfg.escape_after:
+            self.origin = (float(ego.x), float(ego.y))
+            return True
+        return False
+
+
 class CollisionGuard:
     """The guard as a component that a sampling planner is composed with (:class:`NMPPlanner`
     takes one; any planner that scores sampled candidates can): per plan, :meth:`step` takes the
@@ -551,9 +623,13 @@ class CollisionGuard:
         self.memory = ObstacleMemory(cfg, preset.time.plan_dt)
         self.mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
         self.emergency_sampler = emergency_sampler(cfg.emergency_decel, sampler)
+        self.escape = StandstillEscape(cfg)
+        self.escapes = 0  # plans ranked by the standstill escape since the last reset
 
     def reset(self) -> None:
         self.memory.reset()
+        self.escape.reset()
+        self.escapes = 0
 
     def step(self, inp, boxes: np.ndarray) -> "GuardStep":
         """The obstacles of this plan: the detections ``boxes`` ``(D, T, 5)`` (ego frame, with
@@ -563,12 +639,14 @@ class CollisionGuard:
         if self.queries is not None:
             boxes = align_to_lanes(boxes, pose, self.queries, self.cfg)
         boxes = self.memory.update(inp.time, pose, boxes)
+        escaping = self.escape.update(inp.time, inp.ego, signal_holds(inp))
+        self.escapes += int(escaping)
         points = None
-        if self.cfg.lidar_steps > 0:
+        if self.cfg.lidar_steps > 0 or escaping:
             g = self.preset.grid  # the current sweep: the input's first Z channels
             points = lidar_points(np.asarray(inp.inputs)[:g.Z], g, self.mount_height,
                                   self.cfg.lidar_min_height)
-        return GuardStep(self, inp, pose, boxes, points)
+        return GuardStep(self, inp, pose, boxes, points, escaping)
 
 
 @dataclass
@@ -580,6 +658,7 @@ class GuardStep:
     pose: tuple[float, float, float]  # the ego's world pose [m, m, rad]
     boxes: np.ndarray  # (D, T, 5) obstacles, ego frame
     points: np.ndarray | None  # (P, 2) LiDAR obstacle points, ego frame (None: rule off)
+    escaping: bool = False  # the standstill escape ranks this plan's candidates
     obstacle_hits: np.ndarray | None = None  # (N,) of the candidates scored last (boxes + LiDAR)
 
     def penalty(self, cands) -> np.ndarray | None:
@@ -591,7 +670,8 @@ class GuardStep:
         if len(self.boxes):
             hits += hit_counts(cands.xy, cands.heading, (ego.length, ego.width), self.boxes, cfg)
         if self.points is not None and len(self.points):
-            hits += lidar_hits(cands.xy, cands.heading, (ego.length, ego.width), self.points, cfg)
+            lcfg = dataclasses.replace(cfg, lidar_steps=cands.xy.shape[1] - 1) if self.escaping else cfg
+            hits += lidar_hits(cands.xy, cands.heading, (ego.length, ego.width), self.points, lcfg)
         self.obstacle_hits = hits.copy()
         world = getattr(self.inp, "world", None)
         if self.guard.queries is not None and world is not None:
@@ -604,6 +684,9 @@ class GuardStep:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
                                    map_channel(self.inp.inputs, DRIVABLE), self.guard.preset.grid,
                                    cfg.offroad_steps)
+        if self.escaping:  # fewer hits, then moving, then the learned cost
+            disp = np.hypot(cands.xy[:, -1, 0] - cands.xy[:, 0, 0], cands.xy[:, -1, 1] - cands.xy[:, 0, 1])
+            return (self.guard.hit_cost * (2 * hits + (disp < cfg.escape_move))).astype(np.float32)
         if not hits.any():
             return None
         return (self.guard.hit_cost * hits).astype(np.float32)

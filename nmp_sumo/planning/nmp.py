@@ -121,6 +121,8 @@ class NMPPlanner(_Learned):
         out = self._world(inp, p.xy, cost.cpu().numpy())
         if self.last_emergency:
             out = dataclasses.replace(out, emergency=True)
+        if step is not None and step.escaping:
+            out = dataclasses.replace(out, escape=True)
         if boxes is not None:
             world = boxes.copy()
             world[..., :2] = ego_to_world(boxes[..., :2], np.array([inp.ego.x, inp.ego.y]), inp.ego.heading)
