@@ -439,9 +439,10 @@ def test_offroad_counts_charge_a_box_corner_off_the_drivable_channel_once():
         GuardConfig(offroad_steps=-1)
 
 
-def _standing_cost(pl):
+def _standing_cost(pl, sign: float = 1.0):
     """Wrap ``pl``'s forward so that its cost volume rises with the distance ahead (within the
-    model's clip): the learned cost's argmin stands still, as traced at a yield line."""
+    model's clip): the learned cost's argmin stands still, as traced at a yield line.  ``sign``
+    -1: it falls instead, and the argmin drives on as fast as it can."""
     import torch
 
     g, clip = pl.preset.grid, float(pl.model.cfg.cost_clip)
@@ -450,7 +451,7 @@ def _standing_cost(pl):
 
     def fwd(inp):
         cost, step, boxes = forward(inp)
-        ramp = torch.as_tensor(np.clip(x, 0.0, None) / g.x_max * clip, dtype=cost.dtype)
+        ramp = torch.as_tensor(sign * np.clip(x, 0.0, None) / g.x_max * clip, dtype=cost.dtype)
         return ramp[None, :, None].expand_as(cost).contiguous(), step, boxes
 
     pl._forward = fwd
@@ -522,3 +523,72 @@ def test_the_standstill_escape_lasts_until_the_ego_has_driven_its_distance():
     assert not esc.update(0.0, ego(0.0, 0.0)) and not esc.update(1.5, ego(0.5, 1.0))
     assert not esc.update(2.0, ego(1.0, 0.0)) and not esc.update(3.9, ego(1.0, 0.0))
     assert esc.update(4.0, ego(1.0, 0.0))
+
+
+def test_lead_hits_charge_closing_in_on_a_leader_not_following_it_or_another_lane():
+    from nmp_sumo.planning.guard import Lead, lead_hits
+
+    t = np.arange(7) * 0.5
+
+    def cand(v, y=0.0):
+        xy = np.stack([v * t, np.full_like(t, y)], 1)
+        return xy[None], np.zeros((1, 7)), np.full((1, 7), float(v))
+
+    lead, cfg = Lead(rear=20.0, y=0.0, speed=10.0), GuardConfig()
+    count = lambda v, y=0.0, ld=lead: int(lead_hits(*cand(v, y), (4.5, 1.8), ld, 0.5, cfg)[0])
+    # at the leader's 10 m/s: braking at 4 m/s^2 takes 12.5 m, the leader at 6 m/s^2 8.33 m, so
+    # the front (2.25 + 0.5 m ahead of the centre) reaches 4.17 m further: 6.92 m < 20 m
+    assert count(10.0) == 0
+    # at 20 m/s the reach is 50 - 8.33 = 41.7 m: every waypoint counts
+    assert count(20.0) == 6
+    # 14 m/s: reach 24.5 - 8.33 = 16.2 m, front at 14 t + 18.9 against the rear at 20 + 10 t:
+    # from t = 0.5 s on (19.0 + 7 >= 25)
+    assert count(14.0) == 6
+    # 13 m/s: the front at 13 t + 15.54 is past the rear at 20 + 10 t from t = 1.5 s on
+    assert count(13.0) == sum(13 * s + 2.75 + 169 / 8 - 100 / 12 >= 20 + 10 * s for s in t[1:]) == 4
+    assert count(20.0, y=3.5) == 0  # the next lane: no sideways overlap
+    assert count(0.0, ld=Lead(3.0, 0.0, 0.0)) == 0  # standing behind a stopped leader
+    # against a stopped leader 30 m ahead: 10 m/s needs 12.5 m to stop, so the front (at
+    # 5 t + 2.75 + 12.5 after t) is past 30 m only from where it has driven 14.75 m on
+    assert count(10.0, ld=Lead(30.0, 0.0, 0.0)) == sum(10 * s + 15.25 >= 30 for s in t[1:])
+    for bad in (dict(lead_range=-1.0), dict(lead_ego_decel=0.0), dict(lead_decel=-1.0)):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            GuardConfig(**bad)
+
+
+def test_lidar_lead_finds_the_rear_ahead_and_its_speed_from_the_oldest_sweep():
+    from nmp_sumo.planning.guard import lidar_lead
+    from nmp_sumo.sensors.renderer import lidar_for_preset
+
+    preset = get_preset("tiny")
+    g, tm = preset.grid, preset.time
+    cfg = GuardConfig(lead_range=40.0)
+    mount = lidar_for_preset(preset).mount_height
+    row = lambda x: int(round((g.x_max - x) / g.voxel - 0.5))
+    inp = _wall_input(preset, 10.0, 8.0)  # the current sweep: returns across the lane 10 m ahead
+    a = inp.inputs
+    lead = lidar_lead(a, g, tm.num_sweeps, tm.sweep_dt, mount, cfg, (4.5, 1.8))
+    assert lead.rear == pytest.approx(10.0) and abs(lead.y) < 0.5 and lead.speed == 0.0  # not seen before: held still
+    k = tm.num_sweeps - 1
+    cols = np.abs(g.y_max - (np.arange(g.W) + 0.5) * g.voxel) < 2.0
+    a[k * g.Z + 1, row(8.4), cols] = 1  # 1.6 m behind, k * 0.1 s ago
+    lead = lidar_lead(a, g, tm.num_sweeps, tm.sweep_dt, mount, cfg, (4.5, 1.8))
+    assert lead.speed == pytest.approx(1.6 / (k * tm.sweep_dt))
+    assert lidar_lead(a, g, tm.num_sweeps, tm.sweep_dt, mount, GuardConfig(lead_range=9.0), (4.5, 1.8)) is None
+    assert lidar_lead(_wall_input(preset, None, 8.0).inputs, g, tm.num_sweeps, tm.sweep_dt, mount, cfg,
+                      (4.5, 1.8)) is None
+
+
+def test_the_lead_rule_brakes_for_a_stopped_car_the_detector_misses_before_the_lidar_rule_would():
+    """10 m/s towards returns 15.6 m ahead (beyond what the first waypoint's LiDAR rule sees):
+    with the lead rule the plan stops short of them, without it a cost that prices driving on
+    below braking takes the ego into them."""
+    preset = get_preset("tiny")
+    inp = _wall_input(preset, 15.6, 10.0)
+    g = preset.grid
+    inp.inputs[1, int(round((g.x_max - 15.6) / g.voxel - 0.5)), :] = 1  # across the grid: no way round
+    free = _standing_cost(_tiny_nmp(GuardConfig()), -1.0).plan(inp)
+    out = _standing_cost(_tiny_nmp(GuardConfig(lead_range=40.0)), -1.0).plan(inp)
+    front = lambda plan: float(np.asarray(plan.xy)[-1, 0]) + 2.25  # the world is the ego frame here
+    assert front(free) > 15.6 - 0.4
+    assert front(out) < 15.6 - 0.4 and not out.emergency

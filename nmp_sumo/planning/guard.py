@@ -46,6 +46,20 @@ default: on the net exits traced so far it turns a swerve off the road into coll
 the ego standing on the oncoming lanes after the learned cost missed its turn
 (docs/deviations.md).
 
+A lead rule (off by default: ``lead_range`` 0) keeps a safe distance to the vehicle ahead as
+the LiDAR shows it, for the leaders the detector misses (traced on car_following seed 19: a
+leader braking from 9.8 to 2.5 m/s 21-13 m ahead in the ego's lane had no detection for 2.2 s
+while its returns were in the current sweep; the emergency brake came at 7 m, too late).  The
+nearest returns ahead within the ego's width (plus ``margin_lat``) and ``lead_range`` are the
+rear of a leader; its speed is how far its nearest returns moved between the oldest sweep of
+the input and the current one (both in the current ego frame, :mod:`nmp_sumo.sensors.lidar.sweeps`),
+and it is taken to drive on at that speed.  A waypoint counts when the candidate, braking at
+``lead_ego_decel`` from its speed there, would stop further on than the leader braking at
+``lead_decel`` from its own: RSS's safe longitudinal distance (Shalev-Shwartz et al., 2017)
+with no response time, measured along the lane (+x) from the front of the ego's inflated box
+and only where the ego's box overlaps the leader's lane position sideways.  A candidate that leaves the lane is not charged; nor is a
+waypoint at which the ego stands.  It charges the count, not the emergency brake.
+
 A standstill escape (off by default: ``escape_after`` 0) ranks the candidates once the ego has
 stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that moves at
 least ``escape_move`` over the horizon before one that does not, then the learned cost.  While it
@@ -131,6 +145,12 @@ class GuardConfig:
     # [m/s]) for escape_after [s] in a row (0: off), a hit-free candidate that moves at least
     # escape_move [m] over the horizon wins over a standing one, until the ego has driven
     # escape_distance [m] from where it began; meanwhile the LiDAR returns count at every waypoint
+    # the lead rule (module docstring): the nearest LiDAR returns ahead within the ego's width
+    # and lead_range [m] (0: off) are a leader; a waypoint counts when braking at lead_ego_decel
+    # [m/s^2] would stop the ego past where the leader stops braking at lead_decel [m/s^2]
+    lead_range: float = 0.0
+    lead_ego_decel: float = 4.0
+    lead_decel: float = 6.0
     escape_after: float = 0.0
     escape_speed: float = 0.1
     escape_move: float = 8.0
@@ -160,6 +180,11 @@ class GuardConfig:
             raise ValueError(f"offroad_steps: must be an integer >= 0 (waypoints; 0: off), got {self.offroad_steps!r}")
         if not self.lidar_min_height >= 0:
             raise ValueError(f"lidar_min_height: must be >= 0 [m], got {self.lidar_min_height}")
+        if not self.lead_range >= 0:
+            raise ValueError(f"lead_range: must be >= 0 [m] (0: off), got {self.lead_range}")
+        for name in ("lead_ego_decel", "lead_decel"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name}: must be > 0 [m/s^2], got {getattr(self, name)}")
         for name in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
@@ -552,6 +577,66 @@ def emergency_sampler(emergency_decel: float, sampler: SamplerConfig) -> Sampler
     return dataclasses.replace(sampler, min_accel=-emergency_decel, max_accel=sampler.min_accel)
 
 
+@dataclass(frozen=True)
+class Lead:
+    """The vehicle ahead as the LiDAR shows it (:func:`lidar_lead`), ego frame."""
+
+    rear: float  # [m] x of its nearest returns
+    y: float  # [m] their mean y
+    speed: float  # [m/s] along +x, >= 0
+
+
+LEAD_LENGTH, LEAD_WIDTH = 4.5, 1.8  # [m] the leader's box behind its rear face (a car)
+
+
+def lidar_lead(inputs: np.ndarray, grid, num_sweeps: int, sweep_dt: float, mount_height: float,
+               cfg: GuardConfig, ego_size: tuple[float, float]) -> Lead | None:
+    """The leader of the lead rule (module docstring) from a model input ``(Z*T' + M, H, W)``
+    (sweep 0 the current one, T' = ``num_sweeps`` every ``sweep_dt`` [s]), None when no return
+    is ahead within the ego's width and ``cfg.lead_range``."""
+    a = np.asarray(inputs)
+    z = grid.Z
+    hl, half = 0.5 * float(ego_size[0]), 0.5 * float(ego_size[1]) + cfg.margin_lat
+    cur = lidar_points(a[:z], grid, mount_height, cfg.lidar_min_height)
+    ahead = (cur[:, 0] > hl) & (cur[:, 0] <= cfg.lead_range) & (np.abs(cur[:, 1]) <= half)
+    if not ahead.any():
+        return None
+    rear = float(cur[ahead, 0].min())
+    y = float(cur[ahead & (cur[:, 0] <= rear + 1.0), 1].mean())
+    speed = 0.0
+    if num_sweeps >= 2:
+        k = num_sweeps - 1  # the oldest sweep, k * sweep_dt ago
+        old = lidar_points(a[k * z:(k + 1) * z], grid, mount_height, cfg.lidar_min_height)
+        # where the same rear was then: behind it by what a leader up to 40 m/s drives, not ahead
+        was = (np.abs(old[:, 1] - y) <= half) & (old[:, 0] >= rear - 40.0 * k * sweep_dt) \
+            & (old[:, 0] <= rear + grid.voxel) & (old[:, 0] > -hl)
+        if was.any():
+            speed = max(0.0, (rear - float(old[was, 0].min())) / (k * sweep_dt))
+    return Lead(rear, y, speed)
+
+
+def lead_hits(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_size: tuple[float, float],
+              lead: Lead, plan_dt: float, cfg: GuardConfig = GuardConfig()) -> np.ndarray:
+    """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading``, ``speed (N, T)`` (ego frame),
+    the waypoints ``t >= 1`` at which the ego has moved since ``t - 1`` and, overlapping the
+    leader ``lead`` sideways, would stop braking at ``cfg.lead_ego_decel`` past where the leader,
+    driven on at its speed to ``t``, stops braking at ``cfg.lead_decel`` (module docstring)."""
+    xy = np.asarray(xy, np.float64)
+    n, t_n = xy.shape[:2]
+    if n == 0 or t_n < 2:
+        return np.zeros(n, np.int64)
+    h, v = np.asarray(heading, np.float64)[:, 1:], np.asarray(speed, np.float64)[:, 1:]
+    t = np.arange(1, t_n) * float(plan_dt)
+    rear = lead.rear + lead.speed * t  # (T-1,) where the leader's rear is at each waypoint
+    reach = np.maximum(0.0, v * v / (2.0 * cfg.lead_ego_decel) - lead.speed ** 2 / (2.0 * cfg.lead_decel))
+    # along the lane (+x), from the front of the inflated box: a braking ego follows its lane, so
+    # the reach is not swung out along the heading of the moment
+    px = xy[:, 1:, 0] + 0.5 * float(ego_size[0]) * np.cos(h) + cfg.margin_lon + reach
+    side = np.abs(xy[:, 1:, 1] - lead.y) <= 0.5 * (float(ego_size[1]) + LEAD_WIDTH) + cfg.margin_lat
+    moved = np.hypot(*(xy[:, 1:] - xy[:, :-1]).transpose(2, 0, 1)) >= cfg.min_move
+    return ((px >= rear) & side & moved).sum(1).astype(np.int64)
+
+
 def signal_holds(inp) -> bool:
     """The ego's lane has a signalled link that is not green (red, yellow, off-blinking): a
     stand there is the light's, so the standstill escape waits (``inp.world.signals``, the live
@@ -640,13 +725,18 @@ class CollisionGuard:
             boxes = align_to_lanes(boxes, pose, self.queries, self.cfg)
         boxes = self.memory.update(inp.time, pose, boxes)
         escaping = self.escape.update(inp.time, inp.ego, signal_holds(inp))
+        lead = None
+        if self.cfg.lead_range > 0 and getattr(inp, "inputs", None) is not None:
+            t = self.preset.time
+            lead = lidar_lead(inp.inputs, self.preset.grid, t.num_sweeps, t.sweep_dt, self.mount_height,
+                              self.cfg, (inp.ego.length, inp.ego.width))
         self.escapes += int(escaping)
         points = None
         if self.cfg.lidar_steps > 0 or escaping:
             g = self.preset.grid  # the current sweep: the input's first Z channels
             points = lidar_points(np.asarray(inp.inputs)[:g.Z], g, self.mount_height,
                                   self.cfg.lidar_min_height)
-        return GuardStep(self, inp, pose, boxes, points, escaping)
+        return GuardStep(self, inp, pose, boxes, points, escaping, lead)
 
 
 @dataclass
@@ -659,6 +749,7 @@ class GuardStep:
     boxes: np.ndarray  # (D, T, 5) obstacles, ego frame
     points: np.ndarray | None  # (P, 2) LiDAR obstacle points, ego frame (None: rule off)
     escaping: bool = False  # the standstill escape ranks this plan's candidates
+    lead: Lead | None = None  # the lead rule's leader (None: none, or the rule is off)
     obstacle_hits: np.ndarray | None = None  # (N,) of the candidates scored last (boxes + LiDAR)
 
     def penalty(self, cands) -> np.ndarray | None:
@@ -673,6 +764,9 @@ class GuardStep:
             lcfg = dataclasses.replace(cfg, lidar_steps=cands.xy.shape[1] - 1) if self.escaping else cfg
             hits += lidar_hits(cands.xy, cands.heading, (ego.length, ego.width), self.points, lcfg)
         self.obstacle_hits = hits.copy()
+        if self.lead is not None:  # a distance rule: it charges the count, not the emergency brake
+            hits += lead_hits(cands.xy, cands.heading, cands.speed, (ego.length, ego.width), self.lead,
+                              self.guard.preset.time.plan_dt, cfg)
         world = getattr(self.inp, "world", None)
         if self.guard.queries is not None and world is not None:
             hits += red_line_crossings(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
