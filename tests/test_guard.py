@@ -461,18 +461,24 @@ def _standing_cost(pl, sign: float = 1.0):
 def test_the_standstill_escape_moves_a_standing_ego_only_where_no_mover_is_charged():
     """A learned cost that prices every move above standing: with the escape off the ego stands
     for good; with it on, after ``escape_after`` s standing the cheapest hit-free candidate that
-    moves ``escape_move`` wins.  A wall of LiDAR returns 6.8 m ahead across the road, which a start from rest
-    reaches only after the first waypoint, charges every mover while escaping (the returns count
-    at every waypoint), so the ego keeps standing there."""
+    moves ``escape_move`` along the route wins.  A wall of LiDAR returns 6.8 m ahead across the
+    road, which a start from rest reaches only after the first waypoint, charges every mover
+    while escaping (the returns count at every waypoint), so the ego keeps standing there; and
+    with no route ahead (the route channel lit only beside the ego's lane) no mover goes."""
     import dataclasses as dc
 
-    preset = get_preset("tiny")
+    from nmp_sumo.sensors.hdmap.channels import ROUTE
+    from nmp_sumo.sensors.renderer import MAP_CHANNELS
 
-    def ends(guard, x, times):
+    preset = get_preset("tiny")
+    g = preset.grid
+    y = g.y_max - (np.arange(g.W) + 0.5) * g.voxel  # the columns' centres [m], left positive
+
+    def ends(guard, x, times, route=np.abs(y) < 1.6):
         pl = _standing_cost(_tiny_nmp(guard))
         inp = _wall_input(preset, x, 0.0)
+        inp.inputs[inp.inputs.shape[0] - MAP_CHANNELS + ROUTE][:, route] = 255  # the route: a lane along +x
         if x is not None:  # the wall across the whole grid: no swerve around it
-            g = preset.grid
             inp.inputs[1, int(round((g.x_max - x) / g.voxel - 0.5)), :] = 1
         return [float(np.hypot(*pl.plan(dc.replace(inp, time=t)).xy[-1])) for t in times], pl
 
@@ -484,6 +490,8 @@ def test_the_standstill_escape_moves_a_standing_ego_only_where_no_mover_is_charg
     assert pl.collision_guard.escapes == 2
     walled, pl = ends(GuardConfig(escape_after=1.0), 6.8, times)
     assert max(walled) < 1.0 and pl.collision_guard.escapes == 2
+    aside, pl = ends(GuardConfig(escape_after=1.0), None, times, route=(y > 2.0) & (y < 5.2))
+    assert max(aside) < 1.0 and pl.collision_guard.escapes == 2
     for bad in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
         with pytest.raises(ValueError, match=bad):
             GuardConfig(**{bad: -1.0})

@@ -62,7 +62,9 @@ waypoint at which the ego stands.  It charges the count, not the emergency brake
 
 A standstill escape (off by default: ``escape_after`` 0) ranks the candidates once the ego has
 stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that moves at
-least ``escape_move`` over the horizon before one that does not, then the learned cost.  While it
+least ``escape_move`` over the horizon with its box centre on the route channel of the model's
+own map input at every waypoint before one that does not, then the learned cost (without the
+route, the cheapest mover was a turn onto the oncoming lane, traced on priority_yield seed 104).  While it
 lasts (until the ego has driven ``escape_distance`` from where it began), the current sweep's
 LiDAR returns count at every waypoint, not only the first ``lidar_steps``: from a stand, anything
 in the path now is taken to stay there.  The learned cost can hold a standing ego at a yield line
@@ -96,7 +98,7 @@ from nmp_sumo.config import Preset
 from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_corners, world_to_ego
 from nmp_sumo.model.decode import DetectionConfig
 from nmp_sumo.model.sampler import SamplerConfig
-from nmp_sumo.sensors.hdmap.channels import DRIVABLE
+from nmp_sumo.sensors.hdmap.channels import DRIVABLE, ROUTE
 from nmp_sumo.sensors.renderer import lidar_for_preset, map_channel
 
 
@@ -778,9 +780,13 @@ class GuardStep:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
                                    map_channel(self.inp.inputs, DRIVABLE), self.guard.preset.grid,
                                    cfg.offroad_steps)
-        if self.escaping:  # fewer hits, then moving, then the learned cost
+        if self.escaping:  # fewer hits, then moving on along the route, then the learned cost
             disp = np.hypot(cands.xy[:, -1, 0] - cands.xy[:, 0, 0], cands.xy[:, -1, 1] - cands.xy[:, 0, 1])
-            return (self.guard.hit_cost * (2 * hits + (disp < cfg.escape_move))).astype(np.float32)
+            moves = disp >= cfg.escape_move
+            if self.inp.inputs is not None:  # the box centre on the route channel at every waypoint
+                moves &= offroad_counts(cands.xy, cands.heading, (0.0, 0.0), map_channel(self.inp.inputs, ROUTE),
+                                        self.guard.preset.grid, cands.xy.shape[1] - 1) == 0
+            return (self.guard.hit_cost * (2 * hits + ~moves)).astype(np.float32)
         if not hits.any():
             return None
         return (self.guard.hit_cost * hits).astype(np.float32)
