@@ -480,18 +480,19 @@ def test_the_standstill_escape_moves_a_standing_ego_only_where_no_mover_is_charg
         inp.inputs[inp.inputs.shape[0] - MAP_CHANNELS + ROUTE][:, route] = 255  # the route: a lane along +x
         if x is not None:  # the wall across the whole grid: no swerve around it
             inp.inputs[1, int(round((g.x_max - x) / g.voxel - 0.5)), :] = 1
-        return [float(np.hypot(*pl.plan(dc.replace(inp, time=t)).xy[-1])) for t in times], pl
+        plans = [pl.plan(dc.replace(inp, time=t)) for t in times]
+        return [float(np.hypot(*p.xy[-1])) for p in plans], sum(p.escape for p in plans)
 
     times = [10.0, 10.5, 11.0, 11.5]
     off, _ = ends(GuardConfig(), None, times)
     assert max(off) < 1.0  # the learned cost alone stands
-    on, pl = ends(GuardConfig(escape_after=1.0), None, times)
+    on, escapes = ends(GuardConfig(escape_after=1.0), None, times)
     assert max(on[:2]) < 1.0 and min(on[2:]) >= GuardConfig().escape_move
-    assert pl.collision_guard.escapes == 2
-    walled, pl = ends(GuardConfig(escape_after=1.0), 6.8, times)
-    assert max(walled) < 1.0 and pl.collision_guard.escapes == 2
-    aside, pl = ends(GuardConfig(escape_after=1.0), None, times, route=(y > 2.0) & (y < 5.2))
-    assert max(aside) < 1.0 and pl.collision_guard.escapes == 2
+    assert escapes == 2
+    walled, escapes = ends(GuardConfig(escape_after=1.0), 6.8, times)
+    assert max(walled) < 1.0 and escapes == 2
+    aside, escapes = ends(GuardConfig(escape_after=1.0), None, times, route=(y > 2.0) & (y < 5.2))
+    assert max(aside) < 1.0 and escapes == 2
     for bad in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
         with pytest.raises(ValueError, match=bad):
             GuardConfig(**{bad: -1.0})
@@ -582,6 +583,10 @@ def test_lidar_lead_finds_the_rear_ahead_and_its_speed_from_the_oldest_sweep():
     a[k * g.Z + 1, row(8.4), cols] = 1  # 1.6 m behind, k * 0.1 s ago
     lead = lidar_lead(a, g, tm.num_sweeps, tm.sweep_dt, mount, cfg, (4.5, 1.8))
     assert lead.speed == pytest.approx(1.6 / (k * tm.sweep_dt))
+    from nmp_sumo.planning.guard import lidar_points
+
+    cur = lidar_points(a[:g.Z], g, mount, cfg.lidar_min_height)  # the caller's points: the same leader
+    assert lidar_lead(a, g, tm.num_sweeps, tm.sweep_dt, mount, cfg, (4.5, 1.8), current=cur) == lead
     assert lidar_lead(a, g, tm.num_sweeps, tm.sweep_dt, mount, GuardConfig(lead_range=9.0), (4.5, 1.8)) is None
     assert lidar_lead(_wall_input(preset, None, 8.0).inputs, g, tm.num_sweeps, tm.sweep_dt, mount, cfg,
                       (4.5, 1.8)) is None

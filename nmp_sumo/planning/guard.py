@@ -143,16 +143,16 @@ class GuardConfig:
     # off the drivable channel of the model's own map input at any waypoint t = 1..offroad_steps
     # counts one hit (0: off)
     offroad_steps: int = 0
-    # the standstill escape (module docstring): after the ego has stood (slower than escape_speed
-    # [m/s]) for escape_after [s] in a row (0: off), a hit-free candidate that moves at least
-    # escape_move [m] over the horizon wins over a standing one, until the ego has driven
-    # escape_distance [m] from where it began; meanwhile the LiDAR returns count at every waypoint
     # the lead rule (module docstring): the nearest LiDAR returns ahead within the ego's width
     # and lead_range [m] (0: off) are a leader; a waypoint counts when braking at lead_ego_decel
     # [m/s^2] would stop the ego past where the leader stops braking at lead_decel [m/s^2]
     lead_range: float = 0.0
     lead_ego_decel: float = 4.0
     lead_decel: float = 6.0
+    # the standstill escape (module docstring): after the ego has stood (slower than escape_speed
+    # [m/s]) for escape_after [s] in a row (0: off), a hit-free candidate that moves at least
+    # escape_move [m] over the horizon wins over a standing one, until the ego has driven
+    # escape_distance [m] from where it began; meanwhile the LiDAR returns count at every waypoint
     escape_after: float = 0.0
     escape_speed: float = 0.1
     escape_move: float = 8.0
@@ -588,18 +588,19 @@ class Lead:
     speed: float  # [m/s] along +x, >= 0
 
 
-LEAD_LENGTH, LEAD_WIDTH = 4.5, 1.8  # [m] the leader's box behind its rear face (a car)
+LEAD_WIDTH = 1.8  # [m] the leader's width (a car)
 
 
 def lidar_lead(inputs: np.ndarray, grid, num_sweeps: int, sweep_dt: float, mount_height: float,
-               cfg: GuardConfig, ego_size: tuple[float, float]) -> Lead | None:
+               cfg: GuardConfig, ego_size: tuple[float, float], current: np.ndarray | None = None) -> Lead | None:
     """The leader of the lead rule (module docstring) from a model input ``(Z*T' + M, H, W)``
     (sweep 0 the current one, T' = ``num_sweeps`` every ``sweep_dt`` [s]), None when no return
-    is ahead within the ego's width and ``cfg.lead_range``."""
+    is ahead within the ego's width and ``cfg.lead_range``; ``current``: the current sweep's
+    :func:`lidar_points`, when the caller has them already."""
     a = np.asarray(inputs)
     z = grid.Z
     hl, half = 0.5 * float(ego_size[0]), 0.5 * float(ego_size[1]) + cfg.margin_lat
-    cur = lidar_points(a[:z], grid, mount_height, cfg.lidar_min_height)
+    cur = lidar_points(a[:z], grid, mount_height, cfg.lidar_min_height) if current is None else current
     ahead = (cur[:, 0] > hl) & (cur[:, 0] <= cfg.lead_range) & (np.abs(cur[:, 1]) <= half)
     if not ahead.any():
         return None
@@ -711,12 +712,10 @@ class CollisionGuard:
         self.mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
         self.emergency_sampler = emergency_sampler(cfg.emergency_decel, sampler)
         self.escape = StandstillEscape(cfg)
-        self.escapes = 0  # plans ranked by the standstill escape since the last reset
 
     def reset(self) -> None:
         self.memory.reset()
         self.escape.reset()
-        self.escapes = 0
 
     def step(self, inp, boxes: np.ndarray) -> "GuardStep":
         """The obstacles of this plan: the detections ``boxes`` ``(D, T, 5)`` (ego frame, with
@@ -727,17 +726,18 @@ class CollisionGuard:
             boxes = align_to_lanes(boxes, pose, self.queries, self.cfg)
         boxes = self.memory.update(inp.time, pose, boxes)
         escaping = self.escape.update(inp.time, inp.ego, signal_holds(inp))
-        lead = None
-        if self.cfg.lead_range > 0 and getattr(inp, "inputs", None) is not None:
-            t = self.preset.time
-            lead = lidar_lead(inp.inputs, self.preset.grid, t.num_sweeps, t.sweep_dt, self.mount_height,
-                              self.cfg, (inp.ego.length, inp.ego.width))
-        self.escapes += int(escaping)
-        points = None
-        if self.cfg.lidar_steps > 0 or escaping:
+        leading = self.cfg.lead_range > 0 and getattr(inp, "inputs", None) is not None
+        points = lead = None
+        if self.cfg.lidar_steps > 0 or escaping or leading:
             g = self.preset.grid  # the current sweep: the input's first Z channels
             points = lidar_points(np.asarray(inp.inputs)[:g.Z], g, self.mount_height,
                                   self.cfg.lidar_min_height)
+        if leading:
+            t = self.preset.time
+            lead = lidar_lead(inp.inputs, self.preset.grid, t.num_sweeps, t.sweep_dt, self.mount_height,
+                              self.cfg, (inp.ego.length, inp.ego.width), current=points)
+        if not (self.cfg.lidar_steps > 0 or escaping):
+            points = None  # the LiDAR rule is off: the returns served the lead rule only
         return GuardStep(self, inp, pose, boxes, points, escaping, lead)
 
 
