@@ -484,7 +484,7 @@ def test_the_standstill_escape_moves_a_standing_ego_only_where_no_mover_is_charg
         return [float(np.hypot(*p.xy[-1])) for p in plans], sum(p.escape for p in plans)
 
     times = [10.0, 10.5, 11.0, 11.5]
-    off, _ = ends(GuardConfig(), None, times)
+    off, _ = ends(GuardConfig(escape_after=0.0), None, times)
     assert max(off) < 1.0  # the learned cost alone stands
     on, escapes = ends(GuardConfig(escape_after=1.0), None, times)
     assert max(on[:2]) < 1.0 and min(on[2:]) >= GuardConfig().escape_move

@@ -60,7 +60,7 @@ with no response time, measured along the lane (+x) from the front of the ego's 
 and only where the ego's box overlaps the leader's lane position sideways.  A candidate that leaves the lane is not charged; nor is a
 waypoint at which the ego stands.  It charges the count, not the emergency brake.
 
-A standstill escape (off by default: ``escape_after`` 0) ranks the candidates once the ego has
+A standstill escape (``escape_after`` 20 s by default; 0 turns it off) ranks the candidates once the ego has
 stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that moves at
 least ``escape_move`` over the horizon with its box centre on the route channel of the model's
 own map input at every waypoint before one that does not, then the learned cost (without the
@@ -153,7 +153,7 @@ class GuardConfig:
     # [m/s]) for escape_after [s] in a row (0: off), a hit-free candidate that moves at least
     # escape_move [m] over the horizon wins over a standing one, until the ego has driven
     # escape_distance [m] from where it began; meanwhile the LiDAR returns count at every waypoint
-    escape_after: float = 0.0
+    escape_after: float = 20.0
     escape_speed: float = 0.1
     escape_move: float = 8.0
     escape_distance: float = 15.0
