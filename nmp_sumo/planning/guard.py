@@ -60,19 +60,20 @@ with no response time, measured along the lane (+x) from the front of the ego's 
 and only where the ego's box overlaps the leader's lane position sideways.  A candidate that leaves the lane is not charged; nor is a
 waypoint at which the ego stands.  It charges the count, not the emergency brake.
 
-A standstill escape (``escape_after`` 20 s by default; 0 turns it off) ranks the candidates once the ego has
-stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that moves at
-least ``escape_move`` over the horizon with its box centre on the route channel of the model's
-own map input at every waypoint before one that does not, then the learned cost (without the
-route, the cheapest mover was a turn onto the oncoming lane, traced on priority_yield seed 104).  While it
-lasts (until the ego has driven ``escape_distance`` from where it began), the current sweep's
-LiDAR returns count at every waypoint, not only the first ``lidar_steps``: from a stand, anything
-in the path now is taken to stay there.  The learned cost can hold a standing ego at a yield line
-although the guard finds many candidates that go and hit nothing (traced on priority_yield seed
-36: 150 s at the line, 28 % of the candidates driving on more than 8 m uncharged at the median
-plan); the escape lets such a candidate win, and leaves the ego standing wherever every mover is
-charged (a car in front, a forecast priority car), or whose lane's signal is not green (the
-count sees a red line only where a step crosses it, not once the bumper is over it).
+A standstill escape (``escape_after`` 20 s by default; 0 turns it off) ranks the candidates once
+the ego has stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that
+moves at least ``escape_move`` over the horizon with its box centre on the route channel of the
+model's own map input at every waypoint before one that does not, then the learned cost (without
+the route, the cheapest mover was a turn onto the oncoming lane, traced on priority_yield seed
+104). While it lasts (until the ego has driven ``escape_distance`` from where it began), the
+current sweep's LiDAR returns count at every waypoint, not only the first ``lidar_steps``: from
+a stand, anything in the path now is taken to stay there. The learned cost can hold a standing
+ego at a yield line although the guard finds many candidates that go and hit nothing (traced on
+priority_yield seed 36: 150 s at the line, 28 % of the candidates driving on more than 8 m
+uncharged at the median plan); the escape lets such a candidate win, and leaves the ego standing
+wherever every mover is charged (a car in front, a forecast priority car), or whose lane's
+signal is not green (the count sees a red line only where a step crosses it, not once the bumper
+is over it).
 
 Before the count, the obstacles may be put on the lanes under them (:func:`align_to_lanes`):
 the detector turns the boxes of vehicles that stand at an angle to the ego back towards 0 or 90
@@ -726,9 +727,10 @@ class CollisionGuard:
             boxes = align_to_lanes(boxes, pose, self.queries, self.cfg)
         boxes = self.memory.update(inp.time, pose, boxes)
         escaping = self.escape.update(inp.time, inp.ego, signal_holds(inp))
+        lidar_rule = self.cfg.lidar_steps > 0 or escaping
         leading = self.cfg.lead_range > 0 and getattr(inp, "inputs", None) is not None
         points = lead = None
-        if self.cfg.lidar_steps > 0 or escaping or leading:
+        if lidar_rule or leading:
             g = self.preset.grid  # the current sweep: the input's first Z channels
             points = lidar_points(np.asarray(inp.inputs)[:g.Z], g, self.mount_height,
                                   self.cfg.lidar_min_height)
@@ -736,9 +738,8 @@ class CollisionGuard:
             t = self.preset.time
             lead = lidar_lead(inp.inputs, self.preset.grid, t.num_sweeps, t.sweep_dt, self.mount_height,
                               self.cfg, (inp.ego.length, inp.ego.width), current=points)
-        if not (self.cfg.lidar_steps > 0 or escaping):
-            points = None  # the LiDAR rule is off: the returns served the lead rule only
-        return GuardStep(self, inp, pose, boxes, points, escaping, lead)
+        # with the LiDAR rule off the returns served the lead rule only
+        return GuardStep(self, inp, pose, boxes, points if lidar_rule else None, escaping, lead)
 
 
 @dataclass
