@@ -600,7 +600,7 @@ def test_the_lead_rule_brakes_for_a_stopped_car_the_detector_misses_before_the_l
     inp = _wall_input(preset, 15.6, 10.0)
     g = preset.grid
     inp.inputs[1, int(round((g.x_max - 15.6) / g.voxel - 0.5)), :] = 1  # across the grid: no way round
-    free = _standing_cost(_tiny_nmp(GuardConfig()), -1.0).plan(inp)
+    free = _standing_cost(_tiny_nmp(GuardConfig(lead_range=0.0)), -1.0).plan(inp)
     out = _standing_cost(_tiny_nmp(GuardConfig(lead_range=40.0)), -1.0).plan(inp)
     front = lambda plan: float(np.asarray(plan.xy)[-1, 0]) + 2.25  # the world is the ego frame here
     assert front(free) > 15.6 - 0.4

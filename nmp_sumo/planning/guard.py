@@ -46,7 +46,7 @@ default: on the net exits traced so far it turns a swerve off the road into coll
 the ego standing on the oncoming lanes after the learned cost missed its turn
 (docs/deviations.md).
 
-A lead rule (off by default: ``lead_range`` 0) keeps a safe distance to the vehicle ahead as
+A lead rule (``lead_range`` 40 m by default; 0 turns it off) keeps a safe distance to the vehicle ahead as
 the LiDAR shows it, for the leaders the detector misses (traced on car_following seed 19: a
 leader braking from 9.8 to 2.5 m/s 21-13 m ahead in the ego's lane had no detection for 2.2 s
 while its returns were in the current sweep; the emergency brake came at 7 m, too late).  The
@@ -147,7 +147,7 @@ class GuardConfig:
     # the lead rule (module docstring): the nearest LiDAR returns ahead within the ego's width
     # and lead_range [m] (0: off) are a leader; a waypoint counts when braking at lead_ego_decel
     # [m/s^2] would stop the ego past where the leader stops braking at lead_decel [m/s^2]
-    lead_range: float = 0.0
+    lead_range: float = 40.0
     lead_ego_decel: float = 4.0
     lead_decel: float = 6.0
     # the standstill escape (module docstring): after the ego has stood (slower than escape_speed
