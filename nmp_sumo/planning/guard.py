@@ -46,19 +46,19 @@ default: on the net exits traced so far it turns a swerve off the road into coll
 the ego standing on the oncoming lanes after the learned cost missed its turn
 (docs/deviations.md).
 
-A lead rule (``lead_range`` 40 m by default; 0 turns it off) keeps a safe distance to the vehicle ahead as
-the LiDAR shows it, for the leaders the detector misses (traced on car_following seed 19: a
-leader braking from 9.8 to 2.5 m/s 21-13 m ahead in the ego's lane had no detection for 2.2 s
-while its returns were in the current sweep; the emergency brake came at 7 m, too late).  The
-nearest returns ahead within the ego's width (plus ``margin_lat``) and ``lead_range`` are the
-rear of a leader; its speed is how far its nearest returns moved between the oldest sweep of
-the input and the current one (both in the current ego frame, :mod:`nmp_sumo.sensors.lidar.sweeps`),
-and it is taken to drive on at that speed.  A waypoint counts when the candidate, braking at
+A lead rule (``lead_range`` 40 m by default; 0 turns it off) keeps a safe distance to the vehicle
+ahead as the LiDAR shows it, for the leaders the detector misses (traced on car_following seed 19:
+a leader braking from 9.8 to 2.5 m/s 21-13 m ahead in the ego's lane had no detection for 2.2 s
+while its returns were in the current sweep; the emergency brake came at 7 m, too late). The
+nearest returns ahead within the ego's width (plus ``margin_lat``) and ``lead_range`` are the rear
+of a leader; its speed is how far its nearest returns moved between the oldest sweep of the input
+and the current one (both in the current ego frame, :mod:`nmp_sumo.sensors.lidar.sweeps`), and it
+is taken to drive on at that speed. A waypoint counts when the candidate, braking at
 ``lead_ego_decel`` from its speed there, would stop further on than the leader braking at
-``lead_decel`` from its own: RSS's safe longitudinal distance (Shalev-Shwartz et al., 2017)
-with no response time, measured along the lane (+x) from the front of the ego's inflated box
-and only where the ego's box overlaps the leader's lane position sideways.  A candidate that leaves the lane is not charged; nor is a
-waypoint at which the ego stands.  It charges the count, not the emergency brake.
+``lead_decel`` from its own: RSS's safe longitudinal distance (Shalev-Shwartz et al., 2017) with no
+response time, measured along the lane (+x) from the front of the ego's inflated box and only where
+the ego's box overlaps the leader's lane position sideways. A candidate that leaves the lane is not
+charged; nor is a waypoint at which the ego stands. It charges the count, not the emergency brake.
 
 A standstill escape (``escape_after`` 20 s by default; 0 turns it off) ranks the candidates once
 the ego has stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that
