@@ -369,6 +369,65 @@ def test_the_guard_charges_a_candidate_that_would_stop_past_a_yield_line():
         assert (pen is None) if want is None else (pen / g.hit_cost).tolist() == want
 
 
+def test_the_yield_gap_charges_an_entry_in_front_of_a_crossing_car_by_its_pet_and_drac():
+    """priority_junction's side road SC_0 must yield.  A candidate through its stop line at 8 m/s
+    meets the path of a car crossing from the right 14 m ahead; that car's post-encroachment time
+    after the ego (the rule's PET) and its stopping deceleration at the ego's entry (DRAC) decide,
+    as in the closed-loop yield rule.  Hand numbers: the conflict area reaches (1.8 + 1.8) / 2 m
+    either side of the crossing, so the ego's front enters it at 1.75 - (1.8 + 2.25) / 8 s and its
+    rear leaves at 1.75 + (1.8 + 2.25) / 8 s."""
+    from nmp_sumo.planning.guard import GuardConfig, yield_gap_entries
+
+    vm = load_vector_map(ROOT / "sumo_nets" / "priority_junction" / "priority_junction.net.xml")
+    q = MapQueries(vm)
+    end = vm.lane_polyline(vm.lane_lookup["SC_0"])[-1]
+    pose = (end[0], end[1] - 11.0, np.pi / 2)  # on SC_0, 11 m before its stop line, heading north
+    t = np.arange(7) * 0.5
+    x = np.linspace(0.0, 1.0, 7)
+    s = np.array([0.0, 0.35, 0.6, 0.8, 0.93, 0.99, 1.0])
+    cands = np.stack([np.stack([24.0 * x, 0 * x], 1),  # through at 8 m/s: at x = 14 at 1.75 s
+                      np.stack([8.0 * s, 0 * s], 1)])  # stands with the bumper short of the line
+    h = np.zeros(cands.shape[:2])
+    e_in, e_out = 1.75 - 4.05 / 8.0, 1.75 + 4.05 / 8.0
+    on = GuardConfig(yield_pet=1.5)
+
+    def car(o_in: float, v: float = 13.9, sign: float = 1.0) -> np.ndarray:
+        """A 4.5 x 1.8 car on x = 14 driving +y (sign 1: towards the ego's path from the right)
+        whose front reaches the conflict area at ``o_in``."""
+        y0 = -sign * v * (o_in + 4.05 / v)  # its centre crosses y = 0 at o_in + (1.8 + 2.25) / v
+        y = y0 + v * t
+        return np.stack([np.full(7, 14.0), y, np.full(7, 4.5), np.full(7, 1.8), np.full(7, np.pi / 2)], -1)[None]
+
+    def charged(boxes, cfg=on, at=pose):
+        return yield_gap_entries(cands, h, (4.5, 1.8), at, q, boxes, 0.5, cfg).tolist()
+
+    # PET 1.4 s (DRAC 13.9 / (2 * 2.41) = 2.9): charged; PET 1.6 s (DRAC 2.7): not
+    assert charged(car(e_out + 1.4)) == [1, 0]
+    assert charged(car(e_out + 1.6)) == [0, 0]
+    # PET 1.6 s at 20 m/s: DRAC 20 / (2 * 2.61) = 3.8 > 3.35, charged by the deceleration alone
+    assert charged(car(e_out + 1.6, v=20.0)) == [1, 0]
+    # the car enters the area before the ego does: the ego comes second, not charged here
+    assert charged(car(e_in - 0.2)) == [0, 0]
+    # a car that drives away from the ego's path, and one beyond the horizon plus extension
+    away = car(e_out + 0.5)
+    away[..., 1] += 60.0  # the same car 60 m on: past the ego's path, driving on away from it
+    assert charged(away) == [0, 0]
+    assert charged(car(6.5)) == [0, 0]
+    # a standing car on the path is the hit count's, not this rule's
+    assert charged(np.tile(np.array([14.0, -3.0, 4.5, 1.8, np.pi / 2]), (7, 1))[None]) == [0, 0]
+    # off at yield_pet 0; and the same candidates on the main road (EC_0, priority) are not entries
+    assert charged(car(e_out + 0.5), GuardConfig()) == [0, 0]
+    ec = vm.lane_polyline(vm.lane_lookup["EC_0"])
+    d = ec[-1] - ec[-2]
+    heading = float(np.arctan2(d[1], d[0]))
+    back = ec[-1] - 11.0 * np.array([np.cos(heading), np.sin(heading)])
+    assert charged(car(e_out + 0.5), on, (back[0], back[1], heading)) == [0, 0]
+    with pytest.raises(ValueError, match="yield_drac"):
+        GuardConfig(yield_drac=0.0)
+    with pytest.raises(ValueError, match="yield_min_angle"):
+        GuardConfig(yield_min_angle=0.0)
+
+
 def test_red_line_crossings_equal_the_map_query_on_the_world_frame_front_bumper_path(nets):
     """The guard's compiled count is MapQueries.crosses_red_stop_line of the front-bumper steps."""
     from nmp_sumo.geometry import ego_to_world

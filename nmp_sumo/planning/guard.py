@@ -34,6 +34,16 @@ there SUMO's drivers on the main road take it for a vehicle in the junction and 
 while its cost keeps it standing for them (traced on priority_yield seed 0: a deadlock from
 268 s to the limit).  A candidate that enters and keeps going, or stops before the line, is not
 charged; once past the line nothing is.
+The yield gap (``yield_pet`` > 0; off by default) takes the closed-loop yield rule's measures to
+the same entries: a candidate that carries the front bumper over such a yield line counts one
+when, where its path first crosses the forecast path of a moving detection (the two at least
+``yield_min_angle`` apart), the ego's front enters the conflict area first and that vehicle
+then reaches it less than ``yield_pet`` after the ego's rear has left (PET) or would need to
+brake harder than ``yield_drac`` to stop short of it (kinematic DRAC), both paths driven on past
+the horizon at their last step's velocity for ``yield_extend``: SSAM's measures
+(:mod:`nmp_sumo.dataset.yield_rule`) on the NMP's own forecasts.  The hit count only sees boxes
+that overlap at the same waypoint, so an entry that a priority car reaches two seconds after the
+ego, braking hard, goes uncharged by it.
 And it takes the drivable area (``offroad_steps`` > 0): a candidate that puts the ego box's centre
 or a corner off the drivable channel of the model's own map raster at a waypoint counts one, as
 the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can let a sample
@@ -144,6 +154,17 @@ class GuardConfig:
     # off the drivable channel of the model's own map input at any waypoint t = 1..offroad_steps
     # counts one hit (0: off)
     offroad_steps: int = 0
+    # the yield gap (module docstring): a candidate that carries the front bumper over the stop
+    # line of a lane that must yield at an unsignalised junction counts one hit when it enters a
+    # crossing detection's path first and that vehicle then arrives with a post-encroachment time
+    # below yield_pet [s] (0: off) or needs a deceleration above yield_drac [m/s^2]; both paths
+    # go on past the horizon at their last step's velocity for yield_extend [s]; crossing: the
+    # paths meet at least yield_min_angle [deg] apart, the detection at least yield_min_speed [m/s]
+    yield_pet: float = 0.0
+    yield_drac: float = 3.35
+    yield_extend: float = 3.0
+    yield_min_angle: float = 20.0
+    yield_min_speed: float = 1.0
     # the lead rule (module docstring): the nearest LiDAR returns ahead within the ego's width
     # and lead_range [m] (0: off) are a leader; a waypoint counts when braking at lead_ego_decel
     # [m/s^2] would stop the ego past where the leader stops braking at lead_decel [m/s^2]
@@ -181,6 +202,13 @@ class GuardConfig:
             raise ValueError(f"yield_exit_speed: must be >= 0 [m/s] (0: off), got {self.yield_exit_speed}")
         if not (isinstance(self.offroad_steps, int) and self.offroad_steps >= 0):
             raise ValueError(f"offroad_steps: must be an integer >= 0 (waypoints; 0: off), got {self.offroad_steps!r}")
+        for name in ("yield_pet", "yield_extend", "yield_min_speed"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
+        if not self.yield_drac > 0:
+            raise ValueError(f"yield_drac: must be > 0 [m/s^2], got {self.yield_drac}")
+        if not 0 < self.yield_min_angle <= 90:
+            raise ValueError(f"yield_min_angle: must be in (0, 90] [deg], got {self.yield_min_angle}")
         if not self.lidar_min_height >= 0:
             raise ValueError(f"lidar_min_height: must be >= 0 [m], got {self.lidar_min_height}")
         if not self.lead_range >= 0:
@@ -508,6 +536,113 @@ def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego
     return out
 
 
+def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float], ego_pose,
+                      queries, boxes: np.ndarray, plan_dt: float, cfg: GuardConfig) -> np.ndarray:
+    """``(N,)`` int, 0 or 1: the candidates (as :func:`red_line_crossings`) that carry the
+    front-bumper point over the stop line of a lane that must yield at an unsignalised junction
+    and fail to yield to one of the forecast ``boxes (D, T, 5)`` (ego frame) by
+    :func:`yield_gap_kernel`'s rule (module docstring); all 0 when ``cfg.yield_pet`` is 0."""
+    xy = np.asarray(xy, np.float64)
+    out = np.zeros(len(xy), np.int64)
+    b = np.asarray(boxes, np.float64)
+    if cfg.yield_pet <= 0 or len(xy) == 0 or xy.shape[1] < 2 or len(b) == 0:
+        return out
+    follower = (b[:, 0, 0] < 0) & (np.abs(b[:, 0, 1]) < 0.5 * (float(ego_size[1]) + b[:, 0, 3]))
+    span = (b.shape[1] - 1) * float(plan_dt)
+    moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
+    b = b[~follower & moving]
+    if len(b) == 0:
+        return out
+    enter = np.nonzero(stop_line_crossings(xy, heading, float(ego_size[0]), ego_pose, queries,
+                                           queries.yield_stop_lines()) > 0)[0]
+    if len(enter):
+        out[enter] = yield_gap_kernel(np.ascontiguousarray(xy[enter]), np.ascontiguousarray(b),
+                                      float(ego_size[0]), float(ego_size[1]), float(plan_dt),
+                                      float(cfg.yield_extend), float(cfg.yield_pet), float(cfg.yield_drac),
+                                      float(np.sin(np.radians(cfg.yield_min_angle))))
+    return out
+
+
+@njit(cache=True)
+def yield_gap_kernel(xy, boxes, ego_length, ego_width, plan_dt, extend, pet_max, drac_max, sin_min):
+    """``(N,)`` 0/1 for paths ``xy (N, T, 2)`` of the ego against the forecast ``boxes (D, T, 5)``
+    (the same frame and clock, ``plan_dt`` apart), each path and forecast driven on past its end
+    at its last step's velocity for ``extend`` [s].  Where the ego's centre path first crosses a
+    box's (the two directions at least ``asin(sin_min)`` apart), the conflict area reaches half
+    the summed widths over the sine of the angle either side of the crossing on each path (the
+    closed-loop rule's area: where the two centre lines come within the sum of the half widths);
+    with the speeds of the two crossing segments, held there, the ego's front enters it at
+    ``e_in``, its rear leaves at ``e_out``, and the vehicle's front enters at ``o_in``.  A path
+    counts when the ego enters first (``e_in <= o_in``) and then the post-encroachment time
+    ``o_in - e_out`` is below ``pet_max`` or the vehicle's kinematic DRAC, ``v^2 / (2 d)`` with
+    ``d = v (o_in - e_in)`` its distance to the area at the ego's entry, is above ``drac_max``
+    (:mod:`nmp_sumo.dataset.yield_rule`'s measures)."""
+    n, t_n = xy.shape[0], xy.shape[1]
+    d = boxes.shape[0]
+    m = t_n + 1  # waypoints with the extension point
+    ob = np.empty((d, m, 2))
+    for k in range(d):
+        for t in range(t_n):
+            ob[k, t, 0], ob[k, t, 1] = boxes[k, t, 0], boxes[k, t, 1]
+        f = extend / plan_dt
+        ob[k, t_n, 0] = boxes[k, t_n - 1, 0] + f * (boxes[k, t_n - 1, 0] - boxes[k, t_n - 2, 0])
+        ob[k, t_n, 1] = boxes[k, t_n - 1, 1] + f * (boxes[k, t_n - 1, 1] - boxes[k, t_n - 2, 1])
+    tau = np.empty(m)  # [s] the time of each waypoint
+    for t in range(t_n):
+        tau[t] = t * plan_dt
+    tau[t_n] = (t_n - 1) * plan_dt + extend
+    ep = np.empty((m, 2))
+    out = np.zeros(n, np.int64)
+    for i in range(n):
+        for t in range(t_n):
+            ep[t, 0], ep[t, 1] = xy[i, t, 0], xy[i, t, 1]
+        f = extend / plan_dt
+        ep[t_n, 0] = xy[i, t_n - 1, 0] + f * (xy[i, t_n - 1, 0] - xy[i, t_n - 2, 0])
+        ep[t_n, 1] = xy[i, t_n - 1, 1] + f * (xy[i, t_n - 1, 1] - xy[i, t_n - 2, 1])
+        for k in range(d):
+            done = False
+            for j in range(m - 1):
+                ax, ay = ep[j, 0], ep[j, 1]
+                ux, uy = ep[j + 1, 0] - ax, ep[j + 1, 1] - ay
+                le = np.sqrt(ux * ux + uy * uy)
+                if le < 1e-6:
+                    continue
+                for q in range(m - 1):
+                    bx, by = ob[k, q, 0], ob[k, q, 1]
+                    wx, wy = ob[k, q + 1, 0] - bx, ob[k, q + 1, 1] - by
+                    lo = np.sqrt(wx * wx + wy * wy)
+                    if lo < 1e-6:
+                        continue
+                    den = ux * wy - uy * wx
+                    sin_a = abs(den) / (le * lo)
+                    if sin_a < sin_min:
+                        continue
+                    rx, ry = bx - ax, by - ay
+                    fe = (rx * wy - ry * wx) / den  # along the ego's segment
+                    fo = (rx * uy - ry * ux) / den  # along the vehicle's
+                    if fe < 0.0 or fe > 1.0 or fo < 0.0 or fo > 1.0:
+                        continue
+                    ve = le / (tau[j + 1] - tau[j])
+                    vo = lo / (tau[q + 1] - tau[q])
+                    te = tau[j] + fe * (tau[j + 1] - tau[j])
+                    to = tau[q] + fo * (tau[q + 1] - tau[q])
+                    half = 0.5 * (ego_width + boxes[k, 0, 3]) / sin_a
+                    e_in = te - (half + 0.5 * ego_length) / ve
+                    e_out = te + (half + 0.5 * ego_length) / ve
+                    o_in = to - (half + 0.5 * boxes[k, 0, 2]) / vo
+                    if e_in <= o_in:
+                        gap = max(o_in - e_in, 1e-6)
+                        if o_in - e_out < pet_max or vo / (2.0 * gap) > drac_max:
+                            out[i] = 1
+                    done = True  # the first crossing of the two paths decides
+                    break
+                if done:
+                    break
+            if out[i]:
+                break
+    return out
+
+
 def stop_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose,
                         queries, lines: np.ndarray) -> np.ndarray:
     """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` in the frame of the ego
@@ -777,6 +912,9 @@ class GuardStep:
         if self.guard.queries is not None and cfg.yield_exit_speed > 0:
             hits += yield_line_stops(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
                                      cfg.yield_exit_speed, self.guard.preset.time.plan_dt)
+        if self.guard.queries is not None and cfg.yield_pet > 0:
+            hits += yield_gap_entries(cands.xy, cands.heading, (ego.length, ego.width), self.pose,
+                                      self.guard.queries, self.boxes, self.guard.preset.time.plan_dt, cfg)
         if cfg.offroad_steps > 0 and self.inp.inputs is not None:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
                                    map_channel(self.inp.inputs, DRIVABLE), self.guard.preset.grid,
