@@ -370,12 +370,13 @@ def test_the_guard_charges_a_candidate_that_would_stop_past_a_yield_line():
 
 
 def test_the_yield_gap_charges_an_entry_in_front_of_a_crossing_car_by_its_pet_and_drac():
-    """priority_junction's side road SC_0 must yield.  A candidate through its stop line at 8 m/s
-    meets the path of a car crossing from the right 14 m ahead; that car's post-encroachment time
-    after the ego (the rule's PET) and its stopping deceleration at the ego's entry (DRAC) decide,
-    as in the closed-loop yield rule.  Hand numbers: the conflict area reaches (1.8 + 1.8) / 2 m
-    either side of the crossing, so the ego's front enters it at 1.75 - (1.8 + 2.25) / 8 s and its
-    rear leaves at 1.75 + (1.8 + 2.25) / 8 s."""
+    """priority_junction's side road SC_0 must yield.  A candidate through its stop line meets
+    the path of a car crossing 14 m ahead; that car's post-encroachment time after the ego (PET)
+    and its stopping deceleration at the ego's entry (DRAC) decide, as in the closed-loop yield
+    rule.  Hand numbers: at a crossing at angle a the conflict area reaches (w_ego + w_car) / 2 /
+    sin(a) either side of it on each path; the ego's front enters it when its centre is that plus
+    half its length short of the crossing, its rear leaves as far past it, each along the path's
+    own clock."""
     from nmp_sumo.planning.guard import GuardConfig, yield_gap_entries
 
     vm = load_vector_map(ROOT / "sumo_nets" / "priority_junction" / "priority_junction.net.xml")
@@ -385,43 +386,70 @@ def test_the_yield_gap_charges_an_entry_in_front_of_a_crossing_car_by_its_pet_an
     t = np.arange(7) * 0.5
     x = np.linspace(0.0, 1.0, 7)
     s = np.array([0.0, 0.35, 0.6, 0.8, 0.93, 0.99, 1.0])
-    cands = np.stack([np.stack([24.0 * x, 0 * x], 1),  # through at 8 m/s: at x = 14 at 1.75 s
-                      np.stack([8.0 * s, 0 * s], 1)])  # stands with the bumper short of the line
+    line = lambda px: np.stack([np.asarray(px, float), np.zeros(7)], 1)
+    through = line(24.0 * x)  # 8 m/s: at the crossing x = 14 at 1.75 s
+    short = line(8.0 * s)  # stands with the bumper short of the line
+    into = line([0, 4, 8, 12, 14.5, 15.5, 15.5])  # enters, stands with its rear in the area
+    slow = line(12.0 * x)  # 4 m/s: over the line at 2.2 s, at the crossing at 3.5 s (extension)
+    cands = np.stack([through, short, into, slow])
     h = np.zeros(cands.shape[:2])
-    e_in, e_out = 1.75 - 4.05 / 8.0, 1.75 + 4.05 / 8.0
+    e_in, e_out = 1.75 - 4.05 / 8.0, 1.75 + 4.05 / 8.0  # through, a car 1.8 m wide at 90 deg
     on = GuardConfig(yield_pet=1.5)
 
-    def car(o_in: float, v: float = 13.9, sign: float = 1.0) -> np.ndarray:
-        """A 4.5 x 1.8 car on x = 14 driving +y (sign 1: towards the ego's path from the right)
-        whose front reaches the conflict area at ``o_in``."""
-        y0 = -sign * v * (o_in + 4.05 / v)  # its centre crosses y = 0 at o_in + (1.8 + 2.25) / v
-        y = y0 + v * t
-        return np.stack([np.full(7, 14.0), y, np.full(7, 4.5), np.full(7, 1.8), np.full(7, np.pi / 2)], -1)[None]
+    def car(o_in: float, v: float = 13.9, angle: float = 90.0, length: float = 4.5, width: float = 1.8):
+        """A car crossing x = 14 at ``angle`` [deg] to the ego's heading, from the ego's right,
+        whose front reaches the conflict area (with a 1.8 m wide ego) at ``o_in``."""
+        a = np.radians(angle)
+        half = 0.5 * (1.8 + width) / np.sin(a)
+        cross = o_in + (half + 0.5 * length) / v  # when its centre is at the crossing
+        xy = np.array([14.0, 0.0]) + np.outer(t - cross, v * np.array([np.cos(a), np.sin(a)]))
+        return np.column_stack([xy, np.full(7, length), np.full(7, width), np.full(7, a)])[None]
 
-    def charged(boxes, cfg=on, at=pose):
-        return yield_gap_entries(cands, h, (4.5, 1.8), at, q, boxes, 0.5, cfg).tolist()
+    def charged(boxes, cfg=on, at=pose, c=cands):
+        return yield_gap_entries(c, np.zeros(c.shape[:2]), (4.5, 1.8), at, q, boxes, 0.5, cfg).tolist()
 
-    # PET 1.4 s (DRAC 13.9 / (2 * 2.41) = 2.9): charged; PET 1.6 s (DRAC 2.7): not
-    assert charged(car(e_out + 1.4)) == [1, 0]
-    assert charged(car(e_out + 1.6)) == [0, 0]
+    # PET 1.4 s (DRAC 13.9 / (2 * 2.41) = 2.9): the through candidate is charged; PET 1.6 s
+    # (DRAC 2.7): not.  The one that stands in the area never leaves it, and the slow one is
+    # still in it when the car comes: PET 0 against both
+    assert charged(car(e_out + 1.4)) == [1, 0, 1, 1]
+    assert charged(car(e_out + 1.6)) == [0, 0, 1, 1]
     # PET 1.6 s at 20 m/s: DRAC 20 / (2 * 2.61) = 3.8 > 3.35, charged by the deceleration alone
-    assert charged(car(e_out + 1.6, v=20.0)) == [1, 0]
+    assert charged(car(e_out + 1.6, v=20.0))[0] == 1
+    # a 10 x 2.5 m truck at 10 m/s, 45 deg: the area reaches 2.15 / sin(45) = 3.04 m either side,
+    # so the ego's front enters at 1.75 - 5.29 / 8 s and its rear leaves at 1.75 + 5.29 / 8 s
+    out45 = 1.75 + (2.15 / np.sin(np.radians(45)) + 2.25) / 8.0
+    assert charged(car(out45 + 1.45, 10.0, 45.0, 10.0, 2.5))[0] == 1
+    assert charged(car(out45 + 1.55, 10.0, 45.0, 10.0, 2.5))[0] == 0
+    # the same truck at 20 m/s 2.9 s after the ego's front is in (PET 1.58 s): DRAC 20 / 5.8 =
+    # 3.45, charged; 3.1 s after (DRAC 3.23, PET 1.78 s): not
+    in45 = 1.75 - (2.15 / np.sin(np.radians(45)) + 2.25) / 8.0
+    assert charged(car(in45 + 2.9, 20.0, 45.0, 10.0, 2.5))[0] == 1
+    assert charged(car(in45 + 3.1, 20.0, 45.0, 10.0, 2.5))[0] == 0
+    # paths 10 deg apart (a merge, under yield_min_angle) are not a crossing for this rule
+    out10 = 1.75 + (1.8 / np.sin(np.radians(10)) + 2.25) / 8.0
+    assert charged(car(out10 + 0.5, angle=10.0))[0] == 0
+    # the slow candidate reaches the crossing only on its extension: front in at 2.49 s, rear out
+    # at 4.51 s; a car 1.0 s after that is charged, one 2.0 s after (DRAC 13.9 / 8.05) is not
+    assert charged(car(4.5125 + 1.0))[3] == 1
+    assert charged(car(4.5125 + 2.0))[3] == 0
     # the car enters the area before the ego does: the ego comes second, not charged here
-    assert charged(car(e_in - 0.2)) == [0, 0]
+    assert charged(car(e_in - 0.2))[0] == 0
     # a car that drives away from the ego's path, and one beyond the horizon plus extension
     away = car(e_out + 0.5)
     away[..., 1] += 60.0  # the same car 60 m on: past the ego's path, driving on away from it
-    assert charged(away) == [0, 0]
-    assert charged(car(6.5)) == [0, 0]
+    assert charged(away) == [0, 0, 0, 0]
+    assert charged(car(6.5)) == [0, 0, 0, 0]
     # a standing car on the path is the hit count's, not this rule's
-    assert charged(np.tile(np.array([14.0, -3.0, 4.5, 1.8, np.pi / 2]), (7, 1))[None]) == [0, 0]
+    assert charged(np.tile(np.array([14.0, -3.0, 4.5, 1.8, np.pi / 2]), (7, 1))[None]) == [0, 0, 0, 0]
     # off at yield_pet 0; and the same candidates on the main road (EC_0, priority) are not entries
-    assert charged(car(e_out + 0.5), GuardConfig()) == [0, 0]
+    assert charged(car(e_out + 0.5), GuardConfig()) == [0, 0, 0, 0]
     ec = vm.lane_polyline(vm.lane_lookup["EC_0"])
     d = ec[-1] - ec[-2]
     heading = float(np.arctan2(d[1], d[0]))
     back = ec[-1] - 11.0 * np.array([np.cos(heading), np.sin(heading)])
-    assert charged(car(e_out + 0.5), on, (back[0], back[1], heading)) == [0, 0]
+    assert charged(car(e_out + 0.5), on, (back[0], back[1], heading)) == [0, 0, 0, 0]
+    with pytest.raises(ValueError, match="boxes"):
+        charged(car(e_out + 0.5)[:, :6])
     with pytest.raises(ValueError, match="yield_drac"):
         GuardConfig(yield_drac=0.0)
     with pytest.raises(ValueError, match="yield_min_angle"):

@@ -40,9 +40,13 @@ when, where its path first crosses the forecast path of a moving detection (the 
 ``yield_min_angle`` apart), the ego's front enters the conflict area first and that vehicle
 then reaches it less than ``yield_pet`` after the ego's rear has left (PET) or would need to
 brake harder than ``yield_drac`` to stop short of it (kinematic DRAC), both paths driven on past
-the horizon at their last step's velocity for ``yield_extend``: SSAM's measures
-(:mod:`nmp_sumo.dataset.yield_rule`) on the NMP's own forecasts.  The hit count only sees boxes
-that overlap at the same waypoint, so an entry that a priority car reaches two seconds after the
+the horizon at their last step's velocity for ``yield_extend`` (:func:`yield_gap_kernel`).  It
+is SSAM's measures (:mod:`nmp_sumo.dataset.yield_rule`) on the NMP's own forecasts, with three
+differences from the metric: any moving detection counts, not only a vehicle with priority on
+a conflicting link (the guard does not know which link a detection takes); paths that only come
+near each other or merge (under ``yield_min_angle``) are not seen; and the braking a vehicle
+applied, which the metric reads from the log, is not known in advance.  The hit count only sees
+boxes that overlap at the same waypoint, so an entry that a car reaches two seconds after the
 ego, braking hard, goes uncharged by it.
 And it takes the drivable area (``offroad_steps`` > 0): a candidate that puts the ego box's centre
 or a corner off the drivable channel of the model's own map raster at a waypoint counts one, as
@@ -547,6 +551,8 @@ def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float
     b = np.asarray(boxes, np.float64)
     if cfg.yield_pet <= 0 or len(xy) == 0 or xy.shape[1] < 2 or len(b) == 0:
         return out
+    if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
+        raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
     follower = (b[:, 0, 0] < 0) & (np.abs(b[:, 0, 1]) < 0.5 * (float(ego_size[1]) + b[:, 0, 3]))
     span = (b.shape[1] - 1) * float(plan_dt)
     moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
@@ -564,73 +570,92 @@ def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float
 
 
 @njit(cache=True)
+def _time_at(arc, tau, level):
+    """The first time [s] the arclength ``arc`` (non-decreasing, at the times ``tau``) reaches
+    ``level``, linear between waypoints; ``tau[0]`` when it is there already, inf if never."""
+    if arc[0] >= level:
+        return tau[0]
+    for j in range(1, arc.shape[0]):
+        if arc[j] >= level:
+            return tau[j - 1] + (level - arc[j - 1]) / (arc[j] - arc[j - 1]) * (tau[j] - tau[j - 1])
+    return np.inf
+
+
+@njit(cache=True)
+def _extended(p, t_n, f, out, arc):
+    """Waypoints ``p (T, 2)`` with one more, its last step driven on ``f`` steps' worth, into
+    ``out (T + 1, 2)``, and their arclengths into ``arc (T + 1,)``."""
+    for t in range(t_n):
+        out[t, 0], out[t, 1] = p[t, 0], p[t, 1]
+    out[t_n, 0] = p[t_n - 1, 0] + f * (p[t_n - 1, 0] - p[t_n - 2, 0])
+    out[t_n, 1] = p[t_n - 1, 1] + f * (p[t_n - 1, 1] - p[t_n - 2, 1])
+    arc[0] = 0.0
+    for t in range(1, t_n + 1):
+        arc[t] = arc[t - 1] + np.sqrt((out[t, 0] - out[t - 1, 0]) ** 2 + (out[t, 1] - out[t - 1, 1]) ** 2)
+
+
+@njit(cache=True)
 def yield_gap_kernel(xy, boxes, ego_length, ego_width, plan_dt, extend, pet_max, drac_max, sin_min):
     """``(N,)`` 0/1 for paths ``xy (N, T, 2)`` of the ego against the forecast ``boxes (D, T, 5)``
     (the same frame and clock, ``plan_dt`` apart), each path and forecast driven on past its end
     at its last step's velocity for ``extend`` [s].  Where the ego's centre path first crosses a
-    box's (the two directions at least ``asin(sin_min)`` apart), the conflict area reaches half
-    the summed widths over the sine of the angle either side of the crossing on each path (the
-    closed-loop rule's area: where the two centre lines come within the sum of the half widths);
-    with the speeds of the two crossing segments, held there, the ego's front enters it at
-    ``e_in``, its rear leaves at ``e_out``, and the vehicle's front enters at ``o_in``.  A path
-    counts when the ego enters first (``e_in <= o_in``) and then the post-encroachment time
-    ``o_in - e_out`` is below ``pet_max`` or the vehicle's kinematic DRAC, ``v^2 / (2 d)`` with
-    ``d = v (o_in - e_in)`` its distance to the area at the ego's entry, is above ``drac_max``
-    (:mod:`nmp_sumo.dataset.yield_rule`'s measures)."""
+    box's (the two directions there at least ``asin(sin_min)`` apart; paths that only come near
+    each other, or merge, are not seen), the conflict area reaches ``half`` = the summed half
+    widths over the sine of the angle either side of the crossing on each path (the closed-loop
+    rule's area, where the two centre lines come within the sum of the half widths, for straight
+    paths).  Along each path's own arclength and clock: the ego's front enters it at ``e_in``
+    (when the centre is ``half + length / 2`` short of the crossing), its rear leaves at ``e_out``
+    (as far past; never, if the path stops short of that), and the vehicle's front enters at
+    ``o_in``.  A path counts when the ego enters first (``e_in <= o_in``) and then the
+    post-encroachment time ``o_in - e_out`` is below ``pet_max`` or the vehicle's kinematic DRAC,
+    ``v^2 / (2 d)`` with ``v`` its speed on its crossing segment and ``d = v (o_in - e_in)`` its
+    distance to the area at the ego's entry, is above ``drac_max`` (:mod:`nmp_sumo.dataset.
+    yield_rule`'s measures; the one that also takes the braking a vehicle applied needs its log)."""
     n, t_n = xy.shape[0], xy.shape[1]
     d = boxes.shape[0]
     m = t_n + 1  # waypoints with the extension point
-    ob = np.empty((d, m, 2))
-    for k in range(d):
-        for t in range(t_n):
-            ob[k, t, 0], ob[k, t, 1] = boxes[k, t, 0], boxes[k, t, 1]
-        f = extend / plan_dt
-        ob[k, t_n, 0] = boxes[k, t_n - 1, 0] + f * (boxes[k, t_n - 1, 0] - boxes[k, t_n - 2, 0])
-        ob[k, t_n, 1] = boxes[k, t_n - 1, 1] + f * (boxes[k, t_n - 1, 1] - boxes[k, t_n - 2, 1])
+    f = extend / plan_dt
     tau = np.empty(m)  # [s] the time of each waypoint
     for t in range(t_n):
         tau[t] = t * plan_dt
     tau[t_n] = (t_n - 1) * plan_dt + extend
+    ob = np.empty((d, m, 2))
+    oarc = np.empty((d, m))
+    for k in range(d):
+        _extended(boxes[k, :, :2], t_n, f, ob[k], oarc[k])
     ep = np.empty((m, 2))
+    earc = np.empty(m)
     out = np.zeros(n, np.int64)
     for i in range(n):
-        for t in range(t_n):
-            ep[t, 0], ep[t, 1] = xy[i, t, 0], xy[i, t, 1]
-        f = extend / plan_dt
-        ep[t_n, 0] = xy[i, t_n - 1, 0] + f * (xy[i, t_n - 1, 0] - xy[i, t_n - 2, 0])
-        ep[t_n, 1] = xy[i, t_n - 1, 1] + f * (xy[i, t_n - 1, 1] - xy[i, t_n - 2, 1])
+        _extended(xy[i], t_n, f, ep, earc)
         for k in range(d):
             done = False
             for j in range(m - 1):
-                ax, ay = ep[j, 0], ep[j, 1]
-                ux, uy = ep[j + 1, 0] - ax, ep[j + 1, 1] - ay
-                le = np.sqrt(ux * ux + uy * uy)
+                ux, uy = ep[j + 1, 0] - ep[j, 0], ep[j + 1, 1] - ep[j, 1]
+                le = earc[j + 1] - earc[j]
                 if le < 1e-6:
                     continue
                 for q in range(m - 1):
-                    bx, by = ob[k, q, 0], ob[k, q, 1]
-                    wx, wy = ob[k, q + 1, 0] - bx, ob[k, q + 1, 1] - by
-                    lo = np.sqrt(wx * wx + wy * wy)
+                    wx, wy = ob[k, q + 1, 0] - ob[k, q, 0], ob[k, q + 1, 1] - ob[k, q, 1]
+                    lo = oarc[k, q + 1] - oarc[k, q]
                     if lo < 1e-6:
                         continue
                     den = ux * wy - uy * wx
                     sin_a = abs(den) / (le * lo)
                     if sin_a < sin_min:
                         continue
-                    rx, ry = bx - ax, by - ay
+                    rx, ry = ob[k, q, 0] - ep[j, 0], ob[k, q, 1] - ep[j, 1]
                     fe = (rx * wy - ry * wx) / den  # along the ego's segment
                     fo = (rx * uy - ry * ux) / den  # along the vehicle's
                     if fe < 0.0 or fe > 1.0 or fo < 0.0 or fo > 1.0:
                         continue
-                    ve = le / (tau[j + 1] - tau[j])
-                    vo = lo / (tau[q + 1] - tau[q])
-                    te = tau[j] + fe * (tau[j + 1] - tau[j])
-                    to = tau[q] + fo * (tau[q + 1] - tau[q])
                     half = 0.5 * (ego_width + boxes[k, 0, 3]) / sin_a
-                    e_in = te - (half + 0.5 * ego_length) / ve
-                    e_out = te + (half + 0.5 * ego_length) / ve
-                    o_in = to - (half + 0.5 * boxes[k, 0, 2]) / vo
-                    if e_in <= o_in:
+                    se, so = earc[j] + fe * le, oarc[k, q] + fo * lo
+                    e_in = _time_at(earc, tau, se - half - 0.5 * ego_length)
+                    e_out = _time_at(earc, tau, se + half + 0.5 * ego_length)
+                    o_in = _time_at(oarc[k], tau, so - half - 0.5 * boxes[k, 0, 2])
+                    if e_in <= o_in and o_in < np.inf:
+                        vo = lo / (tau[q + 1] - tau[q])
                         gap = max(o_in - e_in, 1e-6)
                         if o_in - e_out < pet_max or vo / (2.0 * gap) > drac_max:
                             out[i] = 1
