@@ -621,14 +621,20 @@ def yield_gap_kernel(xy, boxes, ego_length, ego_width, plan_dt, extend, pet_max,
     tau[t_n] = (t_n - 1) * plan_dt + extend
     ob = np.empty((d, m, 2))
     oarc = np.empty((d, m))
+    obox = np.empty((d, 4))  # each extended path's bounding box: no crossing outside it
     for k in range(d):
         _extended(boxes[k, :, :2], t_n, f, ob[k], oarc[k])
+        obox[k, 0], obox[k, 1] = ob[k, :, 0].min(), ob[k, :, 0].max()
+        obox[k, 2], obox[k, 3] = ob[k, :, 1].min(), ob[k, :, 1].max()
     ep = np.empty((m, 2))
     earc = np.empty(m)
     out = np.zeros(n, np.int64)
     for i in range(n):
         _extended(xy[i], t_n, f, ep, earc)
+        x0, x1, y0, y1 = ep[:, 0].min(), ep[:, 0].max(), ep[:, 1].min(), ep[:, 1].max()
         for k in range(d):
+            if x1 < obox[k, 0] or x0 > obox[k, 1] or y1 < obox[k, 2] or y0 > obox[k, 3]:
+                continue
             done = False
             for j in range(m - 1):
                 ux, uy = ep[j + 1, 0] - ep[j, 0], ep[j + 1, 1] - ep[j, 1]
