@@ -48,17 +48,16 @@ near each other or merge (under ``yield_min_angle``) are not seen; and the braki
 applied, which the metric reads from the log, is not known in advance.  The hit count only sees
 boxes that overlap at the same waypoint, so an entry that a car reaches two seconds after the
 ego, braking hard, goes uncharged by it.
-And it takes the drivable area (``offroad_steps`` > 0): a candidate that puts the ego box's centre
-or a corner off the drivable channel of the model's own map raster at a waypoint counts one, as
-the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can let a sample
+And it takes the drivable area (``offroad_steps`` > 0, the default): a candidate that puts the
+ego box's centre or a corner off the drivable channel of the model's own map raster at a waypoint
+counts one, as the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can let a sample
 leave the road while most candidates keep to it (traced on unprotected_left seed 16: past the
 junction 83 % of the candidates stay on the road and hit nothing, and the chosen one turns off
 it, until the ego leaves the net).  A candidate that would otherwise collide still counts one hit
 per waypoint of contact, so a swerve off the road stays cheaper than a crash; when every
-candidate leaves the road, all count the same and the order is the learned cost's.  It is off by
-default: on the net exits traced so far it turns a swerve off the road into collisions, or leaves
-the ego standing on the oncoming lanes after the learned cost missed its turn
-(docs/deviations.md).
+candidate leaves the road, all count the same and the order is the learned cost's.  It is on by
+default over the whole horizon (``offroad_steps`` 6; 0 turns it off): it passed its calibration
+against the guard without it (docs/results.md, rules of the guard on calibration seeds).
 
 A lead rule (``lead_range`` 40 m by default; 0 turns it off) keeps a safe distance to the vehicle
 ahead as the LiDAR shows it, for the leaders the detector misses (traced on car_following seed 19:
@@ -157,7 +156,7 @@ class GuardConfig:
     # the drivable area (module docstring): a candidate whose ego box (centre and four corners) is
     # off the drivable channel of the model's own map input at any waypoint t = 1..offroad_steps
     # counts one hit (0: off)
-    offroad_steps: int = 0
+    offroad_steps: int = 6
     # the yield gap (module docstring): a candidate that carries the front bumper over the stop
     # line of a lane that must yield at an unsignalised junction counts one hit when it enters a
     # crossing detection's path first and that vehicle then arrives with a post-encroachment time
