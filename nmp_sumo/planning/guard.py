@@ -945,14 +945,14 @@ class GuardStep:
         if self.guard.queries is not None and cfg.yield_pet > 0:
             hits += yield_gap_entries(cands.xy, cands.heading, (ego.length, ego.width), self.pose,
                                       self.guard.queries, self.boxes, self.guard.preset.time.plan_dt, cfg)
-        if cfg.offroad_steps > 0 and self.inp.inputs is not None:
+        if cfg.offroad_steps > 0 and getattr(self.inp, "inputs", None) is not None:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
                                    map_channel(self.inp.inputs, DRIVABLE), self.guard.preset.grid,
                                    cfg.offroad_steps)
         if self.escaping:  # fewer hits, then moving on along the route, then the learned cost
             disp = np.hypot(cands.xy[:, -1, 0] - cands.xy[:, 0, 0], cands.xy[:, -1, 1] - cands.xy[:, 0, 1])
             moves = disp >= cfg.escape_move
-            if self.inp.inputs is not None:  # the box centre on the route channel at every waypoint
+            if getattr(self.inp, "inputs", None) is not None:  # the box centre on the route channel at every waypoint
                 moves &= offroad_counts(cands.xy, cands.heading, (0.0, 0.0), map_channel(self.inp.inputs, ROUTE),
                                         self.guard.preset.grid, cands.xy.shape[1] - 1) == 0
             return (self.guard.hit_cost * (2 * hits + ~moves)).astype(np.float32)
