@@ -50,10 +50,10 @@ boxes that overlap at the same waypoint, so an entry that a car reaches two seco
 ego, braking hard, goes uncharged by it.
 And it takes the drivable area (``offroad_steps`` > 0, the default): a candidate that puts the
 ego box's centre or a corner off the drivable channel of the model's own map raster at a waypoint
-counts one, as the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can let a sample
-leave the road while most candidates keep to it (traced on unprotected_left seed 16: past the
-junction 83 % of the candidates stay on the road and hit nothing, and the chosen one turns off
-it, until the ego leaves the net).  A candidate that would otherwise collide still counts one hit
+counts one, as the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can
+let a sample leave the road while most candidates keep to it (traced on unprotected_left seed 16:
+past the junction 83 % of the candidates stay on the road and hit nothing, and the chosen one
+turns off it, until the ego leaves the net).  A candidate that would otherwise collide still counts one hit
 per waypoint of contact, so a swerve off the road stays cheaper than a crash; when every
 candidate leaves the road, all count the same and the order is the learned cost's.  It is on by
 default over the whole horizon (``offroad_steps`` 6; 0 turns it off): it passed its calibration
@@ -341,6 +341,12 @@ def align_to_lanes(boxes: np.ndarray, ego_pose, queries, cfg: GuardConfig = Guar
     return b
 
 
+def followers(boxes: np.ndarray, ego_width: float) -> np.ndarray:
+    """``(D,)`` bool: the boxes ``(D, T, 5)`` straight behind the ego at ``t = 0`` (the ego at the
+    origin heading +x: centre x < 0 and overlapping it sideways), which no rule charges."""
+    return (boxes[:, 0, 0] < 0) & (np.abs(boxes[:, 0, 1]) < 0.5 * (float(ego_width) + boxes[:, 0, 3]))
+
+
 def hit_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
                boxes: np.ndarray, cfg: GuardConfig = GuardConfig()) -> np.ndarray:
     """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` (ego frame), the number
@@ -352,7 +358,7 @@ def hit_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float
     b = np.asarray(boxes, np.float64)
     if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
         raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
-    follower = (b[:, 0, 0] < 0) & (np.abs(b[:, 0, 1]) < 0.5 * (float(ego_size[1]) + b[:, 0, 3]))
+    follower = followers(b, float(ego_size[1]))
     b = np.ascontiguousarray(b[~follower])
     if len(b) == 0:
         return np.zeros(len(xy), np.int64)
@@ -552,7 +558,7 @@ def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float
         return out
     if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
         raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
-    follower = (b[:, 0, 0] < 0) & (np.abs(b[:, 0, 1]) < 0.5 * (float(ego_size[1]) + b[:, 0, 3]))
+    follower = followers(b, float(ego_size[1]))
     span = (b.shape[1] - 1) * float(plan_dt)
     moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
     b = b[~follower & moving]
@@ -945,15 +951,16 @@ class GuardStep:
         if self.guard.queries is not None and cfg.yield_pet > 0:
             hits += yield_gap_entries(cands.xy, cands.heading, (ego.length, ego.width), self.pose,
                                       self.guard.queries, self.boxes, self.guard.preset.time.plan_dt, cfg)
-        if cfg.offroad_steps > 0 and getattr(self.inp, "inputs", None) is not None:
+        inputs = getattr(self.inp, "inputs", None)  # the model's input (None: a stand-in without it)
+        if cfg.offroad_steps > 0 and inputs is not None:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
-                                   map_channel(self.inp.inputs, DRIVABLE), self.guard.preset.grid,
+                                   map_channel(inputs, DRIVABLE), self.guard.preset.grid,
                                    cfg.offroad_steps)
         if self.escaping:  # fewer hits, then moving on along the route, then the learned cost
             disp = np.hypot(cands.xy[:, -1, 0] - cands.xy[:, 0, 0], cands.xy[:, -1, 1] - cands.xy[:, 0, 1])
             moves = disp >= cfg.escape_move
-            if getattr(self.inp, "inputs", None) is not None:  # the box centre on the route channel at every waypoint
-                moves &= offroad_counts(cands.xy, cands.heading, (0.0, 0.0), map_channel(self.inp.inputs, ROUTE),
+            if inputs is not None:  # the box centre on the route channel at every waypoint
+                moves &= offroad_counts(cands.xy, cands.heading, (0.0, 0.0), map_channel(inputs, ROUTE),
                                         self.guard.preset.grid, cands.xy.shape[1] - 1) == 0
             return (self.guard.hit_cost * (2 * hits + ~moves)).astype(np.float32)
         if not hits.any():
