@@ -346,6 +346,11 @@ def test_the_guard_charges_a_candidate_that_would_stop_past_a_yield_line():
     h = np.zeros(cands.shape[:2])
     assert yield_line_stops(cands, h, 4.5, pose, q, 1.0, 0.5).tolist() == [0, 1, 0, 0]
     assert yield_line_stops(cands, h, 4.5, pose, q, 0.0, 0.5).tolist() == [0, 0, 0, 0]  # off
+    from nmp_sumo.planning.guard import yield_line_crossings
+
+    crossings = yield_line_crossings(cands, h, 4.5, pose, q)  # all four cross; only one stands
+    assert (crossings > 0).tolist() == [True, True, False, True]
+    assert yield_line_stops(cands, h, 4.5, pose, q, 1.0, 0.5, crossings).tolist() == [0, 1, 0, 0]
     ec = vm.lane_polyline(vm.lane_lookup["EC_0"])
     d = ec[-1] - ec[-2]
     heading = float(np.arctan2(d[1], d[0]))
@@ -394,7 +399,8 @@ def test_the_yield_gap_charges_an_entry_in_front_of_a_crossing_car_by_its_pet_an
     cands = np.stack([through, short, into, slow])
     h = np.zeros(cands.shape[:2])
     e_in, e_out = 1.75 - 4.05 / 8.0, 1.75 + 4.05 / 8.0  # through, a car 1.8 m wide at 90 deg
-    on = GuardConfig(yield_pet=1.5)
+    on = GuardConfig()  # on by default (yield_pet 1.5)
+    assert on.yield_pet == 1.5
 
     def car(o_in: float, v: float = 13.9, angle: float = 90.0, length: float = 4.5, width: float = 1.8):
         """A car crossing x = 14 at ``angle`` [deg] to the ego's heading, from the ego's right,
@@ -413,6 +419,11 @@ def test_the_yield_gap_charges_an_entry_in_front_of_a_crossing_car_by_its_pet_an
     # still in it when the car comes: PET 0 against both
     assert charged(car(e_out + 1.4)) == [1, 0, 1, 1]
     assert charged(car(e_out + 1.6)) == [0, 0, 1, 1]
+    from nmp_sumo.planning.guard import yield_line_crossings
+
+    crossings = yield_line_crossings(cands, h, 4.5, pose, q)  # the penalty counts them once
+    assert yield_gap_entries(cands, h, (4.5, 1.8), pose, q, car(e_out + 1.4), 0.5, on,
+                             crossings).tolist() == [1, 0, 1, 1]
     # PET 1.6 s at 20 m/s: DRAC 20 / (2 * 2.61) = 3.8 > 3.35, charged by the deceleration alone
     assert charged(car(e_out + 1.6, v=20.0))[0] == 1
     # a 10 x 2.5 m truck at 10 m/s, 45 deg: the area reaches 2.15 / sin(45) = 3.04 m either side,
@@ -442,7 +453,7 @@ def test_the_yield_gap_charges_an_entry_in_front_of_a_crossing_car_by_its_pet_an
     # a standing car on the path is the hit count's, not this rule's
     assert charged(np.tile(np.array([14.0, -3.0, 4.5, 1.8, np.pi / 2]), (7, 1))[None]) == [0, 0, 0, 0]
     # off at yield_pet 0; and the same candidates on the main road (EC_0, priority) are not entries
-    assert charged(car(e_out + 0.5), GuardConfig()) == [0, 0, 0, 0]
+    assert charged(car(e_out + 0.5), GuardConfig(yield_pet=0.0)) == [0, 0, 0, 0]
     ec = vm.lane_polyline(vm.lane_lookup["EC_0"])
     d = ec[-1] - ec[-2]
     heading = float(np.arctan2(d[1], d[0]))

@@ -34,7 +34,7 @@ there SUMO's drivers on the main road take it for a vehicle in the junction and 
 while its cost keeps it standing for them (traced on priority_yield seed 0: a deadlock from
 268 s to the limit).  A candidate that enters and keeps going, or stops before the line, is not
 charged; once past the line nothing is.
-The yield gap (``yield_pet`` > 0; off by default) takes the closed-loop yield rule's measures to
+The yield gap (``yield_pet`` > 0, the default) takes the closed-loop yield rule's measures to
 the same entries: a candidate that carries the front bumper over such a yield line counts one
 when, where its path first crosses the forecast path of a moving detection (the two at least
 ``yield_min_angle`` apart), the ego's front enters the conflict area first and that vehicle
@@ -47,7 +47,8 @@ a conflicting link (the guard does not know which link a detection takes); paths
 near each other or merge (under ``yield_min_angle``) are not seen; and the braking a vehicle
 applied, which the metric reads from the log, is not known in advance.  The hit count only sees
 boxes that overlap at the same waypoint, so an entry that a car reaches two seconds after the
-ego, braking hard, goes uncharged by it.
+ego, braking hard, goes uncharged by it.  It is on by default (``yield_pet`` 1.5; 0 turns it
+off): it passed its calibration against the guard without it (docs/results.md).
 And it takes the drivable area (``offroad_steps`` > 0, the default): a candidate that puts the
 ego box's centre or a corner off the drivable channel of the model's own map raster at a waypoint
 counts one, as the drivable-area compliance multiplier of PDM-Closed does.  The learned cost can
@@ -163,7 +164,7 @@ class GuardConfig:
     # below yield_pet [s] (0: off) or needs a deceleration above yield_drac [m/s^2]; both paths
     # go on past the horizon at their last step's velocity for yield_extend [s]; crossing: the
     # paths meet at least yield_min_angle [deg] apart, the detection at least yield_min_speed [m/s]
-    yield_pet: float = 0.0
+    yield_pet: float = 1.5
     yield_drac: float = 3.35
     yield_extend: float = 3.0
     yield_min_angle: float = 20.0
@@ -528,29 +529,41 @@ def red_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, e
     return stop_line_crossings(xy, heading, ego_length, ego_pose, queries, red)
 
 
+def yield_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose,
+                         queries) -> np.ndarray:
+    """``(N,)`` int: :func:`stop_line_crossings` of the stop lines of the lanes that must yield at
+    an unsignalised junction (:meth:`MapQueries.yield_stop_lines`)."""
+    return stop_line_crossings(xy, heading, ego_length, ego_pose, queries, queries.yield_stop_lines())
+
+
 def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose, queries,
-                     exit_speed: float, plan_dt: float) -> np.ndarray:
+                     exit_speed: float, plan_dt: float, crossings: np.ndarray | None = None) -> np.ndarray:
     """``(N,)`` int, 0 or 1: the candidates (as :func:`red_line_crossings`) that carry the
     front-bumper point over the stop line of a lane that must yield at an unsignalised junction
     (:meth:`MapQueries.yield_stop_lines`) and are slower than ``exit_speed`` [m/s] over their last
-    step, ``plan_dt`` [s]: they would stop in the junction, not cross it (module docstring)."""
+    step, ``plan_dt`` [s]: they would stop in the junction, not cross it (module docstring).
+    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known."""
     xy = np.asarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     if exit_speed <= 0 or len(xy) == 0 or xy.shape[1] < 2:
         return out
     slow = np.nonzero(np.hypot(*(xy[:, -1] - xy[:, -2]).T) / float(plan_dt) < exit_speed)[0]
-    if len(slow):  # only the slow ones can stop in the junction: count their crossings alone
-        out[slow] = stop_line_crossings(xy[slow], np.asarray(heading)[slow], ego_length, ego_pose,
-                                        queries, queries.yield_stop_lines()) > 0
+    if len(slow) and crossings is not None:
+        out[slow] = np.asarray(crossings)[slow] > 0
+    elif len(slow):  # only the slow ones can stop in the junction: count their crossings alone
+        out[slow] = yield_line_crossings(xy[slow], np.asarray(heading)[slow], ego_length, ego_pose,
+                                         queries) > 0
     return out
 
 
 def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float], ego_pose,
-                      queries, boxes: np.ndarray, plan_dt: float, cfg: GuardConfig) -> np.ndarray:
+                      queries, boxes: np.ndarray, plan_dt: float, cfg: GuardConfig,
+                      crossings: np.ndarray | None = None) -> np.ndarray:
     """``(N,)`` int, 0 or 1: the candidates (as :func:`red_line_crossings`) that carry the
     front-bumper point over the stop line of a lane that must yield at an unsignalised junction
     and fail to yield to one of the forecast ``boxes (D, T, 5)`` (ego frame) by
-    :func:`yield_gap_kernel`'s rule (module docstring); all 0 when ``cfg.yield_pet`` is 0."""
+    :func:`yield_gap_kernel`'s rule (module docstring); all 0 when ``cfg.yield_pet`` is 0.
+    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known."""
     xy = np.asarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     b = np.asarray(boxes, np.float64)
@@ -564,8 +577,9 @@ def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float
     b = b[~follower & moving]
     if len(b) == 0:
         return out
-    enter = np.nonzero(stop_line_crossings(xy, heading, float(ego_size[0]), ego_pose, queries,
-                                           queries.yield_stop_lines()) > 0)[0]
+    if crossings is None:
+        crossings = yield_line_crossings(xy, heading, float(ego_size[0]), ego_pose, queries)
+    enter = np.nonzero(np.asarray(crossings) > 0)[0]
     if len(enter):
         out[enter] = yield_gap_kernel(np.ascontiguousarray(xy[enter]), np.ascontiguousarray(b),
                                       float(ego_size[0]), float(ego_size[1]), float(plan_dt),
@@ -945,12 +959,16 @@ class GuardStep:
         if self.guard.queries is not None and world is not None:
             hits += red_line_crossings(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
                                        world.signals)
+        crossings = None  # the yield lines' crossings, counted once for both yield rules
+        if self.guard.queries is not None and cfg.yield_pet > 0 and len(self.boxes):
+            crossings = yield_line_crossings(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries)
         if self.guard.queries is not None and cfg.yield_exit_speed > 0:
             hits += yield_line_stops(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
-                                     cfg.yield_exit_speed, self.guard.preset.time.plan_dt)
+                                     cfg.yield_exit_speed, self.guard.preset.time.plan_dt, crossings)
         if self.guard.queries is not None and cfg.yield_pet > 0:
             hits += yield_gap_entries(cands.xy, cands.heading, (ego.length, ego.width), self.pose,
-                                      self.guard.queries, self.boxes, self.guard.preset.time.plan_dt, cfg)
+                                      self.guard.queries, self.boxes, self.guard.preset.time.plan_dt, cfg,
+                                      crossings)
         inputs = getattr(self.inp, "inputs", None)  # the model's input (None: a stand-in without it)
         if cfg.offroad_steps > 0 and inputs is not None:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
