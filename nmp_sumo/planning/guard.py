@@ -548,11 +548,9 @@ def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego
     if exit_speed <= 0 or len(xy) == 0 or xy.shape[1] < 2:
         return out
     slow = np.nonzero(np.hypot(*(xy[:, -1] - xy[:, -2]).T) / float(plan_dt) < exit_speed)[0]
-    if len(slow) and crossings is not None:
-        out[slow] = np.asarray(crossings)[slow] > 0
-    elif len(slow):  # only the slow ones can stop in the junction: count their crossings alone
-        out[slow] = yield_line_crossings(xy[slow], np.asarray(heading)[slow], ego_length, ego_pose,
-                                         queries) > 0
+    if len(slow):  # only the slow ones can stop in the junction: count their crossings alone
+        out[slow] = (np.asarray(crossings)[slow] if crossings is not None else
+                     yield_line_crossings(xy[slow], np.asarray(heading)[slow], ego_length, ego_pose, queries)) > 0
     return out
 
 
