@@ -82,6 +82,59 @@ def test_a_standing_ego_and_a_follower_straight_behind_are_not_charged():
         hit_counts(slow[None], h[None], EGO, np.zeros((3, 5)))
 
 
+def test_a_follower_is_one_on_the_path_the_ego_came_along():
+    from nmp_sumo.planning.guard import EgoTrail, followers, path_distance
+
+    rng = np.random.default_rng(5)
+    boxes = np.zeros((300, len(T), 5))
+    boxes[:, :, :2] = rng.uniform([-25.0, -6.0], [5.0, 6.0], (300, 2))[:, None]
+    boxes[:, :, 2:4] = [4.5, 1.8]
+    axis = followers(boxes, 1.8)
+    assert 20 < axis.sum() < 280  # both outcomes
+    # along a straight path behind (any spacing) the test is the axis rule's
+    straight = np.column_stack([np.linspace(-30.0, 0.0, 13), np.zeros(13)])
+    np.testing.assert_array_equal(followers(boxes, 1.8, straight), axis)
+    np.testing.assert_array_equal(followers(boxes, 1.8, straight[-2:]), axis)
+    np.testing.assert_array_equal(followers(boxes, 1.8, straight[-1:]), axis)  # one point: the axis
+    # the distance to a polyline and its straight extension back from the oldest point
+    np.testing.assert_allclose(path_distance(np.array([[-40.0, 3.0], [-15.0, -2.0], [1.0, 0.0]]), straight),
+                               [3.0, 2.0, 1.0])
+    # the ego has just turned left onto its lane (a 25 m radius, heading +x now): in its frame the
+    # path it came along lies behind and to the left (y = x^2 / 50). A car 4 m behind and 1.79 m to
+    # the right, in the lane it turned into, overlaps its axis sideways but not that path; a car
+    # that followed it round the turn, 10 m back on the arc (2.0 m to the left), is the other way round
+    phi = np.linspace(-0.8, 0.0, 17)
+    arc = np.column_stack([25.0 * np.sin(phi), 25.0 * (1.0 - np.cos(phi))])
+    two = np.zeros((2, len(T), 5))
+    two[:, :, 2:4] = [4.5, 1.8]
+    two[0, :, :2] = [-4.0, -1.79]
+    a = -10.0 / 25.0
+    two[1, :, :2] = [25.0 * np.sin(a), 25.0 * (1.0 - np.cos(a))]
+    assert followers(two, 1.8).tolist() == [True, False]
+    assert followers(two, 1.8, arc).tolist() == [False, True]
+    # the guard's count: the car beside-behind is an obstacle only along the path; moving right
+    # towards it at 0.5 m/s while it passes at 15 m/s is then charged
+    closing = two[:1].copy()
+    closing[0, :, 0] = -4.0 + 15.0 * T
+    xy = np.column_stack([7.0 * T, -0.5 * T])
+    hh = np.full_like(T, np.arctan2(-0.5, 7.0))
+    assert hit_counts(xy[None], hh[None], EGO, closing, NO_MARGIN).tolist() == [0]
+    assert hit_counts(xy[None], hh[None], EGO, closing, NO_MARGIN, arc).tolist()[0] >= 1
+    # the trail: a point each spacing, the last length metres, in the ego's frame; off at 0
+    trail = EgoTrail(10.0, 0.5)
+    for x in np.arange(0.0, 30.01, 0.25):
+        trail.update(100.0 + x, 50.0)
+    p = trail.in_ego((130.0, 50.0, 0.0))
+    assert p[-1].tolist() == [0.0, 0.0] and p[0, 0] == pytest.approx(-10.5) and np.allclose(p[:, 1], 0.0)
+    assert np.all(np.diff(p[:, 0]) > 0)  # oldest first
+    assert EgoTrail(0.0).in_ego((0.0, 0.0, 0.0)) is None
+    fresh = EgoTrail(10.0)
+    fresh.update(3.0, 4.0)
+    assert fresh.in_ego((3.0, 4.0, 1.0)) is None  # nothing driven yet: the axis
+    with pytest.raises(ValueError, match="follower_path"):
+        GuardConfig(follower_path=-1.0)
+
+
 def test_the_guard_turns_the_argmin_away_from_a_forecast_box():
     p = get_preset("cpu")
     g = p.grid

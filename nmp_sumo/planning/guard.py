@@ -183,6 +183,10 @@ class GuardConfig:
     escape_speed: float = 0.1
     escape_move: float = 8.0
     escape_distance: float = 15.0
+    # the follower test (:func:`followers`): a box behind the ego that overlaps sideways the path
+    # the ego drove over its last follower_path [m] (0: the ego's present axis, straight back) is
+    # its follower, which no rule charges
+    follower_path: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -223,6 +227,8 @@ class GuardConfig:
         for name in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
+        if not self.follower_path >= 0:
+            raise ValueError(f"follower_path: must be >= 0 [m] (0: the ego's axis), got {self.follower_path}")
         if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
             raise ValueError(f"lane_min_angle, lane_max_angle: need 0 <= min <= max <= 90 [deg], got "
                              f"{self.lane_min_angle}, {self.lane_max_angle}")
@@ -342,24 +348,89 @@ def align_to_lanes(boxes: np.ndarray, ego_pose, queries, cfg: GuardConfig = Guar
     return b
 
 
-def followers(boxes: np.ndarray, ego_width: float) -> np.ndarray:
-    """``(D,)`` bool: the boxes ``(D, T, 5)`` straight behind the ego at ``t = 0`` (the ego at the
-    origin heading +x: centre x < 0 and overlapping it sideways), which no rule charges."""
-    return (boxes[:, 0, 0] < 0) & (np.abs(boxes[:, 0, 1]) < 0.5 * (float(ego_width) + boxes[:, 0, 3]))
+def followers(boxes: np.ndarray, ego_width: float, path: np.ndarray | None = None) -> np.ndarray:
+    """``(D,)`` bool: the boxes ``(D, T, 5)`` behind the ego at ``t = 0`` that follow it, which no
+    rule charges: centre x < 0 (the ego at the origin heading +x) and overlapping sideways the
+    path it came along.  That path is its present axis straight back, or, given ``path`` ``(P, 2)``
+    (where the ego's centre has been, ego frame, oldest first, ending at it), that polyline
+    extended straight back from its oldest point.  Along a straight path the two are the same;
+    after a turn or a lane change a vehicle in the lane the ego has moved into is not on the
+    path it came along, so it is not a follower (traced on priority_yield seed 38: a car from
+    behind-right at 15 m/s, 1.8 m to the side of the ego finishing its turn onto the major road,
+    taken for a follower 0.3 s before it hit the ego's side)."""
+    b = np.asarray(boxes, np.float64)
+    reach = 0.5 * (float(ego_width) + b[:, 0, 3])
+    c = b[:, 0, :2]
+    if path is None:
+        return (c[:, 0] < 0) & (np.abs(c[:, 1]) < reach)
+    return (c[:, 0] < 0) & (path_distance(c, path) < reach)
+
+
+def path_distance(points: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """``(D,)``: the distance of each of ``points (D, 2)`` to the polyline ``path (P, 2)`` (oldest
+    first) extended from its first point straight on, away from the second; a path of one point
+    (or none) is the ray from the origin along -x."""
+    c = np.asarray(points, np.float64).reshape(-1, 2)
+    p = np.asarray(path, np.float64).reshape(-1, 2)
+    if len(p) < 2:
+        p = np.array([[-1.0, 0.0], [0.0, 0.0]])
+    u = p[0] - p[1]
+    u = u / max(float(np.hypot(*u)), 1e-9)
+    t = np.maximum(0.0, (c - p[0]) @ u)  # the ray back from the oldest point
+    best = np.hypot(*(c - (p[0] + t[:, None] * u)).T)
+    a, d = p[:-1], p[1:] - p[:-1]  # the segments
+    dd = np.maximum((d * d).sum(1), 1e-12)
+    s = np.clip(((c[:, None, :] - a[None]) * d[None]).sum(2) / dd[None], 0.0, 1.0)  # (D, P-1)
+    near = a[None] + s[..., None] * d[None]
+    return np.minimum(best, np.hypot(*(c[:, None, :] - near).transpose(2, 0, 1)).min(1))
+
+
+class EgoTrail:
+    """Where the ego's centre has been (world frame) over its last ``length`` metres of driving,
+    a point every ``spacing`` metres, for the follower test (:func:`followers`)."""
+
+    def __init__(self, length: float, spacing: float = 0.5) -> None:
+        self.length, self.spacing = float(length), float(spacing)
+        self.reset()
+
+    def reset(self) -> None:
+        self._xy: list[tuple[float, float]] = []
+
+    def update(self, x: float, y: float) -> None:
+        if self.length <= 0:
+            return
+        if not self._xy or np.hypot(x - self._xy[-1][0], y - self._xy[-1][1]) >= self.spacing:
+            self._xy.append((float(x), float(y)))
+        pts = np.asarray(self._xy)  # drop what lies more than length back along the trail
+        back = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts[::-1], axis=0).T))])
+        keep = int(np.searchsorted(back, self.length, side="right")) + 1
+        if keep < len(self._xy):
+            del self._xy[:len(self._xy) - keep]
+
+    def in_ego(self, ego_pose) -> np.ndarray | None:
+        """The trail up to the ego's present centre, ``(P, 2)`` in its frame (oldest first), or
+        None when it is off or the ego has not yet driven ``spacing``."""
+        if self.length <= 0:
+            return None
+        x, y, h = ego_pose
+        pts = [p for p in self._xy if np.hypot(p[0] - x, p[1] - y) >= 1e-6] + [(float(x), float(y))]
+        if len(pts) < 2:
+            return None
+        return world_to_ego(np.asarray(pts), np.array([x, y]), h)
 
 
 def hit_counts(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float],
-               boxes: np.ndarray, cfg: GuardConfig = GuardConfig()) -> np.ndarray:
+               boxes: np.ndarray, cfg: GuardConfig = GuardConfig(), path: np.ndarray | None = None) -> np.ndarray:
     """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` (ego frame), the number
     of waypoints ``t >= 1`` where the ego, having moved since ``t - 1``, overlaps with its
     inflated box one of ``boxes (D, T, 5)``, leaving out those straight behind it at ``t = 0``
-    (the ego at the origin heading +x: centre x < 0 and overlapping it sideways)."""
+    (:func:`followers`, along ``path`` when given)."""
     xy = np.ascontiguousarray(xy, np.float64)
     heading = np.ascontiguousarray(heading, np.float64)
     b = np.asarray(boxes, np.float64)
     if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
         raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
-    follower = followers(b, float(ego_size[1]))
+    follower = followers(b, float(ego_size[1]), path)
     b = np.ascontiguousarray(b[~follower])
     if len(b) == 0:
         return np.zeros(len(xy), np.int64)
@@ -542,7 +613,8 @@ def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego
     front-bumper point over the stop line of a lane that must yield at an unsignalised junction
     (:meth:`MapQueries.yield_stop_lines`) and are slower than ``exit_speed`` [m/s] over their last
     step, ``plan_dt`` [s]: they would stop in the junction, not cross it (module docstring).
-    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known."""
+    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known;
+    ``path``: the follower test's (:func:`followers`)."""
     xy = np.asarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     if exit_speed <= 0 or len(xy) == 0 or xy.shape[1] < 2:
@@ -556,12 +628,13 @@ def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego
 
 def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float, float], ego_pose,
                       queries, boxes: np.ndarray, plan_dt: float, cfg: GuardConfig,
-                      crossings: np.ndarray | None = None) -> np.ndarray:
+                      crossings: np.ndarray | None = None, path: np.ndarray | None = None) -> np.ndarray:
     """``(N,)`` int, 0 or 1: the candidates (as :func:`red_line_crossings`) that carry the
     front-bumper point over the stop line of a lane that must yield at an unsignalised junction
     and fail to yield to one of the forecast ``boxes (D, T, 5)`` (ego frame) by
     :func:`yield_gap_kernel`'s rule (module docstring); all 0 when ``cfg.yield_pet`` is 0.
-    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known."""
+    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known;
+    ``path``: the follower test's (:func:`followers`)."""
     xy = np.asarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     b = np.asarray(boxes, np.float64)
@@ -569,7 +642,7 @@ def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float
         return out
     if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
         raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
-    follower = followers(b, float(ego_size[1]))
+    follower = followers(b, float(ego_size[1]), path)
     span = (b.shape[1] - 1) * float(plan_dt)
     moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
     b = b[~follower & moving]
@@ -896,10 +969,12 @@ class CollisionGuard:
         self.mount_height = lidar_for_preset(preset).mount_height  # the inputs' sensor
         self.emergency_sampler = emergency_sampler(cfg.emergency_decel, sampler)
         self.escape = StandstillEscape(cfg)
+        self.trail = EgoTrail(cfg.follower_path)
 
     def reset(self) -> None:
         self.memory.reset()
         self.escape.reset()
+        self.trail.reset()
 
     def step(self, inp, boxes: np.ndarray) -> "GuardStep":
         """The obstacles of this plan: the detections ``boxes`` ``(D, T, 5)`` (ego frame, with
@@ -909,6 +984,7 @@ class CollisionGuard:
         if self.queries is not None:
             boxes = align_to_lanes(boxes, pose, self.queries, self.cfg)
         boxes = self.memory.update(inp.time, pose, boxes)
+        self.trail.update(inp.ego.x, inp.ego.y)
         escaping = self.escape.update(inp.time, inp.ego, signal_holds(inp))
         lidar_rule = self.cfg.lidar_steps > 0 or escaping
         leading = self.cfg.lead_range > 0 and getattr(inp, "inputs", None) is not None
@@ -922,7 +998,8 @@ class CollisionGuard:
             lead = lidar_lead(inp.inputs, self.preset.grid, t.num_sweeps, t.sweep_dt, self.mount_height,
                               self.cfg, (inp.ego.length, inp.ego.width), current=points)
         # with the LiDAR rule off the returns served the lead rule only
-        return GuardStep(self, inp, pose, boxes, points if lidar_rule else None, escaping, lead)
+        return GuardStep(self, inp, pose, boxes, points if lidar_rule else None, escaping, lead,
+                         self.trail.in_ego(pose))
 
 
 @dataclass
@@ -936,6 +1013,7 @@ class GuardStep:
     points: np.ndarray | None  # (P, 2) LiDAR obstacle points, ego frame (None: rule off)
     escaping: bool = False  # the standstill escape ranks this plan's candidates
     lead: Lead | None = None  # the lead rule's leader (None: none, or the rule is off)
+    path: np.ndarray | None = None  # (P, 2) the ego's driven path, ego frame (None: its axis)
     obstacle_hits: np.ndarray | None = None  # (N,) of the candidates scored last (boxes + LiDAR)
 
     def penalty(self, cands) -> np.ndarray | None:
@@ -945,7 +1023,7 @@ class GuardStep:
         cfg, ego = self.guard.cfg, self.inp.ego
         hits = np.zeros(len(cands), np.int64)
         if len(self.boxes):
-            hits += hit_counts(cands.xy, cands.heading, (ego.length, ego.width), self.boxes, cfg)
+            hits += hit_counts(cands.xy, cands.heading, (ego.length, ego.width), self.boxes, cfg, self.path)
         if self.points is not None and len(self.points):
             lcfg = dataclasses.replace(cfg, lidar_steps=cands.xy.shape[1] - 1) if self.escaping else cfg
             hits += lidar_hits(cands.xy, cands.heading, (ego.length, ego.width), self.points, lcfg)
@@ -966,7 +1044,7 @@ class GuardStep:
         if self.guard.queries is not None and cfg.yield_pet > 0:
             hits += yield_gap_entries(cands.xy, cands.heading, (ego.length, ego.width), self.pose,
                                       self.guard.queries, self.boxes, self.guard.preset.time.plan_dt, cfg,
-                                      crossings)
+                                      crossings, self.path)
         inputs = getattr(self.inp, "inputs", None)  # the model's input (None: a stand-in without it)
         if cfg.offroad_steps > 0 and inputs is not None:
             hits += offroad_counts(cands.xy, cands.heading, (ego.length, ego.width),
