@@ -135,6 +135,33 @@ def test_a_follower_is_one_on_the_path_the_ego_came_along():
         GuardConfig(follower_path=-1.0)
 
 
+def test_the_guard_keeps_the_trail_and_charges_a_car_beside_behind_after_a_turn():
+    from types import SimpleNamespace
+
+    from nmp_sumo.planning.guard import CollisionGuard
+
+    class _Cands(SimpleNamespace):
+        def __len__(self):
+            return len(self.xy)
+
+    car = np.zeros((1, len(T), 5))  # 4 m behind, 1.79 m to the right, passing at 15 m/s
+    car[0, :, 0], car[0, :, 1], car[0, :, 2:4] = -4.0 + 15.0 * T, -1.79, [4.5, 1.8]
+    c = _Cands(xy=np.column_stack([7.0 * T, -0.5 * T])[None], heading=np.full((1, len(T)), np.arctan2(-0.5, 7.0)))
+    got = {}
+    for path_m in (0.0, 30.0):
+        g = CollisionGuard(GuardConfig(margin_lon=0.0, margin_lat=0.0, lidar_steps=0, follower_path=path_m),
+                           get_preset("cpu"), 1.0)
+        for k, phi in enumerate(np.linspace(-0.8, 0.0, 30)):  # a left turn at 7 m/s, R = 25 m
+            ego = SimpleNamespace(x=25.0 * np.sin(phi), y=25.0 * (1.0 - np.cos(phi)), heading=phi,
+                                  length=4.5, width=1.8, speed=7.0, lane="")
+            st = g.step(SimpleNamespace(time=0.1 * k, ego=ego, world=None, inputs=None), car)
+        pen = st.penalty(c)
+        got[path_m] = (st.path, 0 if pen is None else int(pen[0] / g.hit_cost))
+    assert got[0.0] == (None, 0)  # taken for a follower along the present axis
+    path, hits = got[30.0]
+    assert hits >= 1 and np.allclose(path[-1], 0.0, atol=1e-6) and path[0, 1] > 1.0  # the trail curves left
+
+
 def test_the_guard_turns_the_argmin_away_from_a_forecast_box():
     p = get_preset("cpu")
     g = p.grid
