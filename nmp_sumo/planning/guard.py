@@ -185,7 +185,7 @@ class GuardConfig:
     escape_distance: float = 15.0
     # the follower test (:func:`followers`): a box behind the ego that overlaps sideways the path
     # the ego drove over its last follower_path [m] (0: the ego's present axis, straight back) is
-    # its follower, which no rule charges
+    # its follower, which no rule charges (30 m did not pass its calibration: docs/results.md)
     follower_path: float = 0.0
 
     def __post_init__(self) -> None:
