@@ -613,8 +613,7 @@ def yield_line_stops(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego
     front-bumper point over the stop line of a lane that must yield at an unsignalised junction
     (:meth:`MapQueries.yield_stop_lines`) and are slower than ``exit_speed`` [m/s] over their last
     step, ``plan_dt`` [s]: they would stop in the junction, not cross it (module docstring).
-    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known;
-    ``path``: the follower test's (:func:`followers`)."""
+    ``crossings``: :func:`yield_line_crossings` of the same candidates when already known."""
     xy = np.asarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     if exit_speed <= 0 or len(xy) == 0 or xy.shape[1] < 2:
