@@ -114,6 +114,7 @@ from nmp_sumo.geometry import box_corners_into, ego_to_world, pixel_to_ego, sat_
 from nmp_sumo.model.decode import DetectionConfig
 from nmp_sumo.model.sampler import SamplerConfig
 from nmp_sumo.sensors.hdmap.channels import DRIVABLE, ROUTE
+from nmp_sumo.sensors.hdmap.polyline import point_polyline_distance
 from nmp_sumo.sensors.renderer import lidar_for_preset, map_channel
 
 
@@ -377,12 +378,8 @@ def path_distance(points: np.ndarray, path: np.ndarray) -> np.ndarray:
     u = p[0] - p[1]
     u = u / max(float(np.hypot(*u)), 1e-9)
     t = np.maximum(0.0, (c - p[0]) @ u)  # the ray back from the oldest point
-    best = np.hypot(*(c - (p[0] + t[:, None] * u)).T)
-    a, d = p[:-1], p[1:] - p[:-1]  # the segments
-    dd = np.maximum((d * d).sum(1), 1e-12)
-    s = np.clip(((c[:, None, :] - a[None]) * d[None]).sum(2) / dd[None], 0.0, 1.0)  # (D, P-1)
-    near = a[None] + s[..., None] * d[None]
-    return np.minimum(best, np.hypot(*(c[:, None, :] - near).transpose(2, 0, 1)).min(1))
+    ray = np.hypot(*(c - (p[0] + t[:, None] * u)).T)
+    return np.minimum(ray, point_polyline_distance(c, p))
 
 
 class EgoTrail:
@@ -399,8 +396,9 @@ class EgoTrail:
     def update(self, x: float, y: float) -> None:
         if self.length <= 0:
             return
-        if not self._xy or np.hypot(x - self._xy[-1][0], y - self._xy[-1][1]) >= self.spacing:
-            self._xy.append((float(x), float(y)))
+        if self._xy and np.hypot(x - self._xy[-1][0], y - self._xy[-1][1]) < self.spacing:
+            return  # nothing new: the trail was trimmed when its last point came
+        self._xy.append((float(x), float(y)))
         pts = np.asarray(self._xy)  # drop what lies more than length back along the trail
         back = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts[::-1], axis=0).T))])
         keep = int(np.searchsorted(back, self.length, side="right")) + 1
