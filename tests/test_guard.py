@@ -685,3 +685,83 @@ def test_the_lead_rule_brakes_for_a_stopped_car_the_detector_misses_before_the_l
     front = lambda plan: float(np.asarray(plan.xy)[-1, 0]) + 2.25  # the world is the ego frame here
     assert front(free) > 15.6 - 0.4
     assert front(out) < 15.6 - 0.4 and not out.emergency
+
+
+def _lane_change(v: float, y1: float = -3.2, dur: float = 1.5) -> np.ndarray:
+    """(T, 2): at v [m/s] along +x, moving sideways to y1 over the first dur seconds."""
+    return np.stack([v * T, np.where(T < dur, y1 * T / dur, y1)], -1)
+
+
+def _driving(x0: float, y0: float, v: float, heading: float = 0.0) -> np.ndarray:
+    """A 4.5 x 1.8 box driving straight at v [m/s] from (x0, y0): (1, T, 5)."""
+    b = np.zeros((1, len(T), 5))
+    b[0, :, 0], b[0, :, 1] = x0 + v * np.cos(heading) * T, y0 + v * np.sin(heading) * T
+    b[0, :, 2:4], b[0, :, 4] = [4.5, 1.8], heading
+    return b
+
+
+def test_the_merge_rule_charges_cutting_in_front_of_a_faster_car_too_close_for_it():
+    from nmp_sumo.planning.guard import merge_entries, merge_kernel
+
+    cfg = GuardConfig(margin_lon=0.0, margin_lat=0.0, merge_drac=3.35)
+
+    def count(xy, v, boxes, c=cfg):
+        return int(merge_entries(np.asarray(xy)[None], np.zeros((1, len(T))), np.full((1, len(T)), float(v)),
+                                 EGO, boxes, 0.5, c)[0])
+
+    keep = np.stack([8.0 * T, np.zeros_like(T)], -1)
+    near, far = _driving(-10.0, -3.2, 15.0), _driving(-40.0, -3.2, 15.0)  # the lane to the right
+    assert count(keep, 8.0, near) == 0  # keeping its lane: never in that car's lane
+    # into the lane at 8 m/s, 10 m ahead of a car at 15 m/s: at t = 1 s the ego (x 8, y -2.13)
+    # is 3 m ahead of it centre to centre, less than a car length: no gap
+    assert count(_lane_change(8.0), 8.0, near) == 1
+    # 40 m ahead of it: in its lane from t = 1 s on; the gap is smallest at t = 3 s, 24 - 5 -
+    # 4.5 = 14.5 m, and closing at 7 m/s needs 49 / 29 = 1.69 m/s^2: charged above, not below
+    assert count(_lane_change(8.0), 8.0, far) == 0
+    assert count(_lane_change(8.0), 8.0, far, GuardConfig(margin_lon=0.0, margin_lat=0.0, merge_drac=1.6)) == 1
+    assert count(_lane_change(8.0), 8.0, far, GuardConfig(margin_lon=0.0, margin_lat=0.0, merge_drac=1.7)) == 0
+    # at the car's own speed the gap (10 - 4.5 m) stays: nothing to brake for
+    assert count(_lane_change(15.0), 15.0, near) == 0
+    # the ego's follower, crossing traffic and a standing ego are not the rule's; 0 turns it off
+    assert count(_lane_change(8.0), 8.0, _driving(-10.0, 0.0, 15.0)) == 0
+    assert count(_lane_change(8.0), 8.0, _driving(10.0, -20.0, 15.0, np.pi / 2)) == 0
+    assert count(np.zeros((len(T), 2)), 0.0, near) == 0
+    assert count(_lane_change(8.0), 8.0, near, GuardConfig(margin_lon=0.0, margin_lat=0.0)) == 0
+    # a car whose path runs through where the ego is now has the ego in its lane already (on a
+    # curve, or coming at it): the kernel alone would charge it, merge_entries leaves it out
+    onto = _driving(-8.0, -3.0, 10.0, np.radians(20.0))
+    slow = np.stack([3.0 * T, np.zeros_like(T)], -1)
+    assert count(slow, 3.0, onto) == 0
+    assert merge_kernel(slow[None], np.zeros((1, len(T))), np.full((1, len(T)), 3.0), 4.5, 1.8, onto, 0.5,
+                        3.35, np.cos(np.radians(45.0)), 0.025).tolist() == [1]
+    for bad in (dict(merge_drac=-1.0), dict(merge_max_angle=0.0), dict(merge_max_angle=90.0)):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            GuardConfig(**bad)
+
+
+def test_the_guard_adds_the_merge_rule_to_the_count_only_when_it_is_on():
+    from types import SimpleNamespace
+
+    from nmp_sumo.planning.guard import CollisionGuard
+
+    class _Cands(SimpleNamespace):
+        def __len__(self):
+            return len(self.xy)
+
+    xy = np.stack([np.stack([8.0 * T, np.zeros_like(T)], -1), _lane_change(8.0)])
+    c = _Cands(xy=xy, heading=np.zeros((2, len(T))), speed=np.full((2, len(T)), 8.0))
+    car = _driving(-30.0, -3.2, 15.0)
+    got = {}
+    for drac in (0.0, 3.35):
+        g = CollisionGuard(GuardConfig(margin_lon=0.0, margin_lat=0.0, lidar_steps=0, merge_drac=drac),
+                           get_preset("cpu"), 1.0)
+        ego = SimpleNamespace(x=0.0, y=0.0, heading=0.0, length=4.5, width=1.8, speed=8.0, lane="")
+        st = g.step(SimpleNamespace(time=0.0, ego=ego, world=None, inputs=None), car)
+        pen = st.penalty(c)
+        got[drac] = None if pen is None else (pen / g.hit_cost).round().astype(int).tolist()
+        if drac:  # a distance rule: no emergency brake for it
+            assert st.obstacle_hits.tolist() == [0, 0]
+    # the lane change puts the ego 30 m ahead of a car closing at 7 m/s; the boxes never touch
+    # within the horizon, but at t = 3 s the gap is 24 - 15 - 4.5 = 4.5 m and the car would need
+    # 49 / 9 = 5.4 m/s^2 (at 2.5 s: 49 / 16 = 3.06, under 3.35); without the rule nothing counts
+    assert got == {0.0: None, 3.35: [0, 1]}

@@ -74,6 +74,17 @@ response time, measured along the lane (+x) from the front of the ego's inflated
 the ego's box overlaps the leader's lane position sideways. A candidate that leaves the lane is not
 charged; nor is a waypoint at which the ego stands. It charges the count, not the emergency brake.
 
+A merge rule (``merge_drac`` > 0; off by default) takes the other side of the follower test: a
+car from behind that the ego cuts in front of is not the ego's follower until the ego is in its
+lane, and by then the boxes may touch within the horizon too late to matter (traced on
+priority_yield seeds 24 and 38: turning onto the major road in front of a car from behind at
+15 m/s).  A candidate counts one when at a waypoint (the ego moving) its box is ahead of a moving
+detection's forecast box along that vehicle's direction of motion, overlaps it sideways, the two
+under ``merge_max_angle`` apart, and the vehicle would need to brake harder than ``merge_drac``
+to stay behind it (the kinematic DRAC of a rear-end conflict, SSAM's measure), or no gap is left.
+A detection whose forecast path already runs through where the ego is now (the ego in its lane)
+and the ego's followers are left out: being followed is not the ego's to avoid.
+
 A standstill escape (``escape_after`` 20 s by default; 0 turns it off) ranks the candidates once
 the ego has stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that
 moves at least ``escape_move`` over the horizon with its box centre on the route channel of the
@@ -188,6 +199,13 @@ class GuardConfig:
     # the ego drove over its last follower_path [m] (0: the ego's present axis, straight back) is
     # its follower, which no rule charges (30 m did not pass its calibration: docs/results.md)
     follower_path: float = 0.0
+    # the merge rule (:func:`merge_entries`): a candidate that moves its box into the lane of a
+    # moving detection, ahead of it, counts one when that vehicle would then need to brake harder
+    # than merge_drac [m/s^2] (0: off) to stay behind (or the two are not a gap apart); only
+    # vehicles whose motion is under merge_max_angle [deg] from the ego's heading: crossing
+    # traffic is the yield gap's
+    merge_drac: float = 0.0
+    merge_max_angle: float = 45.0
 
     def __post_init__(self) -> None:
         if not 0 <= self.score_threshold <= 1:
@@ -228,6 +246,10 @@ class GuardConfig:
         for name in ("escape_after", "escape_speed", "escape_move", "escape_distance"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"{name}: must be >= 0, got {getattr(self, name)}")
+        if not self.merge_drac >= 0:
+            raise ValueError(f"merge_drac: must be >= 0 [m/s^2] (0: off), got {self.merge_drac}")
+        if not 0 < self.merge_max_angle < 90:
+            raise ValueError(f"merge_max_angle: must be in (0, 90) [deg], got {self.merge_max_angle}")
         if not self.follower_path >= 0:
             raise ValueError(f"follower_path: must be >= 0 [m] (0: the ego's axis), got {self.follower_path}")
         if not 0 <= self.lane_min_angle <= self.lane_max_angle <= 90:
@@ -761,6 +783,94 @@ def yield_gap_kernel(xy, boxes, ego_length, ego_width, plan_dt, extend, pet_max,
     return out
 
 
+def merge_entries(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_size: tuple[float, float],
+                  boxes: np.ndarray, plan_dt: float, cfg: GuardConfig, path: np.ndarray | None = None) -> np.ndarray:
+    """``(N,)`` int, 0 or 1: the candidates ``xy (N, T, 2)``, ``heading``, ``speed (N, T)`` (ego
+    frame) that merge in front of one of the forecast ``boxes (D, T, 5)`` too close for it, by
+    :func:`merge_kernel`'s rule; all 0 when ``cfg.merge_drac`` is 0.  Only moving detections (at
+    least ``cfg.yield_min_speed`` over the horizon) that are not the ego's followers at ``t = 0``
+    (:func:`followers`, along ``path`` when given) and whose forecast path, driven on for
+    ``cfg.yield_extend`` past the horizon, does not already run through the ego's present
+    position (within the summed half widths: the ego is in that vehicle's lane now, and being
+    followed is not the ego's to avoid) are taken."""
+    xy = np.ascontiguousarray(xy, np.float64)
+    out = np.zeros(len(xy), np.int64)
+    b = np.asarray(boxes, np.float64)
+    if cfg.merge_drac <= 0 or len(xy) == 0 or xy.shape[1] < 2 or len(b) == 0:
+        return out
+    if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
+        raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
+    length, width = float(ego_size[0]), float(ego_size[1])
+    span = (b.shape[1] - 1) * float(plan_dt)
+    moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
+    keep = moving & ~followers(b, width, path)
+    for k in np.nonzero(keep)[0]:  # the ego on that vehicle's path now: not a merge
+        p = b[k, :, :2]
+        ext = p[-1] + (p[-1] - p[-2]) * (cfg.yield_extend / float(plan_dt))
+        line = np.concatenate([p, ext[None]])
+        if point_polyline_distance(np.zeros((1, 2)), line)[0] < 0.5 * (width + b[k, 0, 3]):
+            keep[k] = False
+    b = np.ascontiguousarray(b[keep])
+    if len(b) == 0:
+        return out
+    return merge_kernel(xy, np.ascontiguousarray(heading, np.float64), np.ascontiguousarray(speed, np.float64),
+                        length + 2 * cfg.margin_lon, width + 2 * cfg.margin_lat, b, float(plan_dt),
+                        float(cfg.merge_drac), float(np.cos(np.radians(cfg.merge_max_angle))), cfg.min_move)
+
+
+@njit(cache=True)
+def merge_kernel(xy, heading, speed, length, width, boxes, plan_dt, drac_max, cos_max, min_move):
+    """``(N,)`` 0/1: a path counts when at a waypoint ``t >= 1`` at which the ego has moved at
+    least ``min_move`` since ``t - 1`` its box (``length`` x ``width``, the margins included) is
+    ahead of a box of ``boxes (D, T, 5)`` along that vehicle's direction of motion (its forecast
+    step into ``t``; its box heading when it stands), overlaps its width sideways, the two
+    headings at most ``acos(cos_max)`` apart, and the gap between the ego's rear and its front is
+    not positive, or the vehicle, closing in at ``v_d - v_e cos(delta)``, would need to brake
+    harder than ``drac_max`` to stop closing before the gap is gone: the kinematic DRAC of a
+    rear-end conflict, ``(v_d - v_e cos(delta))^2 / (2 gap)`` (SSAM's measure, as the yield
+    gap's)."""
+    n, t_n = heading.shape
+    d = boxes.shape[0]
+    out = np.zeros(n, np.int64)
+    cd, sd, vd = np.empty((d, t_n)), np.empty((d, t_n)), np.empty((d, t_n))
+    for k in range(d):
+        for t in range(1, t_n):
+            ux, uy = boxes[k, t, 0] - boxes[k, t - 1, 0], boxes[k, t, 1] - boxes[k, t - 1, 1]
+            step = np.sqrt(ux * ux + uy * uy)
+            if step > 1e-3:
+                cd[k, t], sd[k, t] = ux / step, uy / step
+            else:
+                cd[k, t], sd[k, t] = np.cos(boxes[k, t, 4]), np.sin(boxes[k, t, 4])
+            vd[k, t] = step / plan_dt
+    for i in range(n):
+        for t in range(1, t_n):
+            x, y = xy[i, t, 0], xy[i, t, 1]
+            mx, my = x - xy[i, t - 1, 0], y - xy[i, t - 1, 1]
+            if mx * mx + my * my < min_move * min_move:
+                continue  # standing: never at fault
+            ch, sh = np.cos(heading[i, t]), np.sin(heading[i, t])
+            for k in range(d):
+                cos_d = ch * cd[k, t] + sh * sd[k, t]
+                if cos_d < cos_max:
+                    continue  # crossing or oncoming
+                sin_d = abs(sh * cd[k, t] - ch * sd[k, t])
+                rx, ry = x - boxes[k, t, 0], y - boxes[k, t, 1]
+                lon = rx * cd[k, t] + ry * sd[k, t]
+                if lon <= 0.0:
+                    continue  # the ego behind it: the vehicle is the ego's to follow
+                lat = abs(-rx * sd[k, t] + ry * cd[k, t])
+                if lat >= 0.5 * (length * sin_d + width * cos_d + boxes[k, t, 3]):
+                    continue  # not in its lane
+                gap = lon - 0.5 * (length * cos_d + width * sin_d + boxes[k, t, 2])
+                close = vd[k, t] - speed[i, t] * cos_d
+                if gap <= 0.0 or (close > 0.0 and close * close > 2.0 * drac_max * gap):
+                    out[i] = 1
+                    break
+            if out[i]:
+                break
+    return out
+
+
 def stop_line_crossings(xy: np.ndarray, heading: np.ndarray, ego_length: float, ego_pose,
                         queries, lines: np.ndarray) -> np.ndarray:
     """``(N,)`` int: for candidates ``xy (N, T, 2)``, ``heading (N, T)`` in the frame of the ego
@@ -1028,6 +1138,9 @@ class GuardStep:
         if self.lead is not None:  # a distance rule: it charges the count, not the emergency brake
             hits += lead_hits(cands.xy, cands.heading, cands.speed, (ego.length, ego.width), self.lead,
                               self.guard.preset.time.plan_dt, cfg)
+        if cfg.merge_drac > 0 and len(self.boxes):  # a distance rule too
+            hits += merge_entries(cands.xy, cands.heading, cands.speed, (ego.length, ego.width), self.boxes,
+                                  self.guard.preset.time.plan_dt, cfg, self.path)
         world = getattr(self.inp, "world", None)
         if self.guard.queries is not None and world is not None:
             hits += red_line_crossings(cands.xy, cands.heading, ego.length, self.pose, self.guard.queries,
