@@ -722,18 +722,28 @@ def test_the_merge_rule_charges_cutting_in_front_of_a_faster_car_too_close_for_i
     assert count(_lane_change(8.0), 8.0, far, GuardConfig(margin_lon=0.0, margin_lat=0.0, merge_drac=1.7)) == 0
     # at the car's own speed the gap (10 - 4.5 m) stays: nothing to brake for
     assert count(_lane_change(15.0), 15.0, near) == 0
-    # the ego's follower, crossing traffic and a standing ego are not the rule's; 0 turns it off
-    assert count(_lane_change(8.0), 8.0, _driving(-10.0, 0.0, 15.0)) == 0
+    # crossing traffic is not the rule's; 0 turns it off
     assert count(_lane_change(8.0), 8.0, _driving(10.0, -20.0, 15.0, np.pi / 2)) == 0
-    assert count(np.zeros((len(T), 2)), 0.0, near) == 0
     assert count(_lane_change(8.0), 8.0, near, GuardConfig(margin_lon=0.0, margin_lat=0.0)) == 0
+    # a follower (1.2 m to the side behind, bearing off to the right on a path that passes 2.8 m
+    # from the ego, so only the follower test leaves it out) is not the rule's, though the lane
+    # change puts the ego in front of it; the same box counts where the ego's driven path (from
+    # the left) does not make it a follower
+    follower = _driving(-8.0, -1.2, 12.0, np.radians(-12.0))
+    assert count(_lane_change(8.0), 8.0, follower) == 0
+    assert merge_entries(_lane_change(8.0)[None], np.zeros((1, len(T))), np.full((1, len(T)), 8.0), EGO, follower,
+                         0.5, cfg, path=np.array([[-30.0, 5.0], [0.0, 0.0]])).tolist() == [1]
     # a car whose path runs through where the ego is now has the ego in its lane already (on a
     # curve, or coming at it): the kernel alone would charge it, merge_entries leaves it out
     onto = _driving(-8.0, -3.0, 10.0, np.radians(20.0))
     slow = np.stack([3.0 * T, np.zeros_like(T)], -1)
     assert count(slow, 3.0, onto) == 0
-    assert merge_kernel(slow[None], np.zeros((1, len(T))), np.full((1, len(T)), 3.0), 4.5, 1.8, onto, 0.5,
-                        3.35, np.cos(np.radians(45.0)), 0.025).tolist() == [1]
+    kernel = lambda xy, v, min_move=0.025: merge_kernel(xy[None], np.zeros((1, len(T))), np.full((1, len(T)), v),
+                                                       4.5, 1.8, onto, 0.5, 3.35, np.cos(np.radians(45.0)),
+                                                       min_move).tolist()
+    assert kernel(slow, 3.0) == [1]
+    # a standing ego is never charged, even with that car driving into it
+    assert kernel(np.zeros((len(T), 2)), 0.0) == [0] and kernel(np.zeros((len(T), 2)), 0.0, 0.0) == [1]
     for bad in (dict(merge_drac=-1.0), dict(merge_max_angle=0.0), dict(merge_max_angle=90.0)):
         with pytest.raises(ValueError, match=next(iter(bad))):
             GuardConfig(**bad)

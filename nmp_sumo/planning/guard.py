@@ -80,7 +80,7 @@ lane, and by then the boxes may touch within the horizon too late to matter (tra
 priority_yield seeds 24 and 38: turning onto the major road in front of a car from behind at
 15 m/s).  A candidate counts one when at a waypoint (the ego moving) its box is ahead of a moving
 detection's forecast box along that vehicle's direction of motion, overlaps it sideways, the two
-under ``merge_max_angle`` apart, and the vehicle would need to brake harder than ``merge_drac``
+at most ``merge_max_angle`` apart, and the vehicle would need to brake harder than ``merge_drac``
 to stay behind it (the kinematic DRAC of a rear-end conflict, SSAM's measure), or no gap is left.
 A detection whose forecast path already runs through where the ego is now (the ego in its lane)
 and the ego's followers are left out: being followed is not the ego's to avoid.
@@ -202,7 +202,7 @@ class GuardConfig:
     # the merge rule (:func:`merge_entries`): a candidate that moves its box into the lane of a
     # moving detection, ahead of it, counts one when that vehicle would then need to brake harder
     # than merge_drac [m/s^2] (0: off) to stay behind (or the two are not a gap apart); only
-    # vehicles whose motion is under merge_max_angle [deg] from the ego's heading: crossing
+    # vehicles whose motion is at most merge_max_angle [deg] from the ego's heading: crossing
     # traffic is the yield gap's
     merge_drac: float = 0.0
     merge_max_angle: float = 45.0
@@ -790,9 +790,12 @@ def merge_entries(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_si
     :func:`merge_kernel`'s rule; all 0 when ``cfg.merge_drac`` is 0.  Only moving detections (at
     least ``cfg.yield_min_speed`` over the horizon) that are not the ego's followers at ``t = 0``
     (:func:`followers`, along ``path`` when given) and whose forecast path, driven on for
-    ``cfg.yield_extend`` past the horizon, does not already run through the ego's present
-    position (within the summed half widths: the ego is in that vehicle's lane now, and being
-    followed is not the ego's to avoid) are taken."""
+    ``cfg.yield_extend`` past the horizon at its last step's velocity, does not already run
+    through the ego's present position (within the summed half widths, the ego's with
+    ``margin_lat`` a side as in the kernel: the ego is in that vehicle's lane now, and being
+    followed is not the ego's to avoid) are taken.  Where no gap is left the boxes mostly overlap
+    too, so such a candidate also has the hit count's charges: the rule ranks colliding
+    candidates further down, never a clear one below a colliding one."""
     xy = np.ascontiguousarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     b = np.asarray(boxes, np.float64)
@@ -800,6 +803,9 @@ def merge_entries(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_si
         return out
     if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
         raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
+    if np.shape(heading) != xy.shape[:2] or np.shape(speed) != xy.shape[:2]:
+        raise ValueError(f"heading, speed: expected {xy.shape[:2]} like xy, got {np.shape(heading)}, "
+                         f"{np.shape(speed)}")
     length, width = float(ego_size[0]), float(ego_size[1])
     span = (b.shape[1] - 1) * float(plan_dt)
     moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
@@ -808,7 +814,7 @@ def merge_entries(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_si
         p = b[k, :, :2]
         ext = p[-1] + (p[-1] - p[-2]) * (cfg.yield_extend / float(plan_dt))
         line = np.concatenate([p, ext[None]])
-        if point_polyline_distance(np.zeros((1, 2)), line)[0] < 0.5 * (width + b[k, 0, 3]):
+        if point_polyline_distance(np.zeros((1, 2)), line)[0] < 0.5 * (width + 2 * cfg.margin_lat + b[k, 0, 3]):
             keep[k] = False
     b = np.ascontiguousarray(b[keep])
     if len(b) == 0:
@@ -824,8 +830,8 @@ def merge_kernel(xy, heading, speed, length, width, boxes, plan_dt, drac_max, co
     least ``min_move`` since ``t - 1`` its box (``length`` x ``width``, the margins included) is
     ahead of a box of ``boxes (D, T, 5)`` along that vehicle's direction of motion (its forecast
     step into ``t``; its box heading when it stands), overlaps its width sideways, the two
-    headings at most ``acos(cos_max)`` apart, and the gap between the ego's rear and its front is
-    not positive, or the vehicle, closing in at ``v_d - v_e cos(delta)``, would need to brake
+    headings at most ``acos(cos_max)`` apart, and the gap between the ego's box (its extent
+    along that vehicle's axis) and the vehicle's front is not positive, or the vehicle, closing in at ``v_d - v_e cos(delta)``, would need to brake
     harder than ``drac_max`` to stop closing before the gap is gone: the kinematic DRAC of a
     rear-end conflict, ``(v_d - v_e cos(delta))^2 / (2 gap)`` (SSAM's measure, as the yield
     gap's)."""
