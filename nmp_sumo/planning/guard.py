@@ -83,7 +83,9 @@ detection's forecast box along that vehicle's direction of motion, overlaps it s
 at most ``merge_max_angle`` apart, and the vehicle would need to brake harder than ``merge_drac``
 to stay behind it (the kinematic DRAC of a rear-end conflict, SSAM's measure), or no gap is left.
 A detection whose forecast path already runs through where the ego is now (the ego in its lane)
-and the ego's followers are left out: being followed is not the ego's to avoid.
+and the ego's followers are left out: being followed is not the ego's to avoid.  It did not pass
+its calibration (docs/results.md: pooled DS -0.5, one bad event more; traced on priority_yield
+seed 191, it stops the ego inside a junction it was turning through, where a car hits it).
 
 A standstill escape (``escape_after`` 20 s by default; 0 turns it off) ranks the candidates once
 the ego has stood for ``escape_after`` seconds in a row: fewer hits first, then a candidate that
@@ -203,7 +205,7 @@ class GuardConfig:
     # moving detection, ahead of it, counts one when that vehicle would then need to brake harder
     # than merge_drac [m/s^2] (0: off) to stay behind (or the two are not a gap apart); only
     # vehicles whose motion is at most merge_max_angle [deg] from the ego's heading: crossing
-    # traffic is the yield gap's
+    # traffic is the yield gap's (3.35 did not pass its calibration: docs/results.md)
     merge_drac: float = 0.0
     merge_max_angle: float = 45.0
 
