@@ -796,8 +796,7 @@ def merge_entries(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_si
     through the ego's present position (within the summed half widths, the ego's with
     ``margin_lat`` a side as in the kernel: the ego is in that vehicle's lane now, and being
     followed is not the ego's to avoid) are taken.  Where no gap is left the boxes mostly overlap
-    too, so such a candidate also has the hit count's charges: the rule ranks colliding
-    candidates further down, never a clear one below a colliding one."""
+    too, so such a candidate has the hit count's charges as well as this one."""
     xy = np.ascontiguousarray(xy, np.float64)
     out = np.zeros(len(xy), np.int64)
     b = np.asarray(boxes, np.float64)
