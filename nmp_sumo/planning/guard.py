@@ -391,6 +391,18 @@ def followers(boxes: np.ndarray, ego_width: float, path: np.ndarray | None = Non
     return (c[:, 0] < 0) & (path_distance(c, path) < reach)
 
 
+def moving_others(boxes: np.ndarray, ego_width: float, plan_dt: float, min_speed: float,
+                  path: np.ndarray | None = None) -> np.ndarray:
+    """``(D,)`` bool: the forecast ``boxes (D, T, 5)`` (``plan_dt`` apart) that move at least
+    ``min_speed`` [m/s] on average over the horizon and are not the ego's followers
+    (:func:`followers`, along ``path`` when given): the vehicles the yield gap and the merge
+    rule take."""
+    b = np.asarray(boxes, np.float64)
+    span = (b.shape[1] - 1) * float(plan_dt)
+    moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= min_speed * span
+    return moving & ~followers(b, ego_width, path)
+
+
 def path_distance(points: np.ndarray, path: np.ndarray) -> np.ndarray:
     """``(D,)``: the distance of each of ``points (D, 2)`` to the polyline ``path (P, 2)`` (oldest
     first) extended from its first point straight on, away from the second; a path of one point
@@ -663,10 +675,7 @@ def yield_gap_entries(xy: np.ndarray, heading: np.ndarray, ego_size: tuple[float
         return out
     if b.ndim != 3 or b.shape[1:] != (xy.shape[1], 5):
         raise ValueError(f"boxes: expected (D, T={xy.shape[1]}, 5), got {b.shape}")
-    follower = followers(b, float(ego_size[1]), path)
-    span = (b.shape[1] - 1) * float(plan_dt)
-    moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
-    b = b[~follower & moving]
+    b = b[moving_others(b, float(ego_size[1]), plan_dt, cfg.yield_min_speed, path)]
     if len(b) == 0:
         return out
     if crossings is None:
@@ -808,13 +817,11 @@ def merge_entries(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ego_si
         raise ValueError(f"heading, speed: expected {xy.shape[:2]} like xy, got {np.shape(heading)}, "
                          f"{np.shape(speed)}")
     length, width = float(ego_size[0]), float(ego_size[1])
-    span = (b.shape[1] - 1) * float(plan_dt)
-    moving = np.hypot(b[:, -1, 0] - b[:, 0, 0], b[:, -1, 1] - b[:, 0, 1]) >= cfg.yield_min_speed * span
-    keep = moving & ~followers(b, width, path)
+    keep = moving_others(b, width, plan_dt, cfg.yield_min_speed, path)
+    t_n = b.shape[1]
+    line, arc = np.empty((t_n + 1, 2)), np.empty(t_n + 1)
     for k in np.nonzero(keep)[0]:  # the ego on that vehicle's path now: not a merge
-        p = b[k, :, :2]
-        ext = p[-1] + (p[-1] - p[-2]) * (cfg.yield_extend / float(plan_dt))
-        line = np.concatenate([p, ext[None]])
+        _extended(np.ascontiguousarray(b[k, :, :2]), t_n, cfg.yield_extend / float(plan_dt), line, arc)
         if point_polyline_distance(np.zeros((1, 2)), line)[0] < 0.5 * (width + 2 * cfg.margin_lat + b[k, 0, 3]):
             keep[k] = False
     b = np.ascontiguousarray(b[keep])
